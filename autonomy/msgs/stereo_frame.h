@@ -1,0 +1,37 @@
+#pragma once
+
+#include <Eigen/Geometry>
+#include <opencv2/core/mat.hpp>
+
+namespace lander::msgs {
+
+// pinhole intrinsics of a rectified camera, in pixels; square pixels have fx == fy.
+struct CameraIntrinsics {
+  int width = 0;    // px
+  int height = 0;   // px
+  double fx = 0.0;  // px
+  double fy = 0.0;  // px
+  double cx = 0.0;  // px, principal point column
+  double cy = 0.0;  // px, principal point row
+};
+
+// one synchronised, rectified stereo pair from the downward camera.
+// C is the left camera's OpenCV optical frame (x right, y down, z along the optical axis);
+// the right camera sits at +baseline along x_C.
+struct StereoFrame {
+  double t = 0.0;  // s, sim time of capture
+
+  cv::Mat left;   // CV_8UC3 (BGR) or CV_8UC1, rows top-down
+  cv::Mat right;  // same type and size as left
+
+  // planar depth along z_C of the left camera (m), CV_32F, NaN where invalid; may be empty
+  cv::Mat depth;
+
+  CameraIntrinsics intrinsics;  // of both cameras (rectified pair)
+  double baseline = 0.0;        // m, distance between the optical centres along x_C
+
+  // pose of the left camera in the body frame: p_B = T_B_C * p_C
+  Eigen::Isometry3d T_B_C = Eigen::Isometry3d::Identity();
+};
+
+}  // namespace lander::msgs

@@ -1,0 +1,25 @@
+add_subdirectory(sensors)
+
+lander_add_module(sim
+  SOURCES
+    contact_monitor.cc
+    demo_pilot.cc
+    flight_controller.cc
+    fly_demo.cc
+    mixer.cc
+    mujoco_model.cc
+    rotor_layout.cc
+    sim_options.cc
+    simulator.cc
+    vehicle_mjcf.cc
+    vehicle_options.cc
+    world_mjcf.cc
+  DEPS lander::msgs lander::sim_sensors mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
+
+add_library(lander_sim_cli STATIC cli/fly_command.cc cli/vector_option.cc)
+target_link_libraries(lander_sim_cli PUBLIC lander::sim CLI11::CLI11)
+target_compile_options(lander_sim_cli PRIVATE ${LANDER_WARNINGS})
+
+add_executable(lander cli/lander_main.cc)
+target_link_libraries(lander PRIVATE lander_sim_cli)
+target_compile_options(lander PRIVATE ${LANDER_WARNINGS})

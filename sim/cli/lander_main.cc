@@ -1,0 +1,34 @@
+// lander: the one command-line program of the testbed.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "sim/cli/fly_command.h"
+#include "sim/mujoco_model.h"
+
+int main(int argc, char** argv) {
+  lander::sim::InstallMujocoHandlers();
+  CLI::App app("lander: simulation-in-the-loop testbed for vision-based UAV landing on rubble");
+  app.require_subcommand(1);
+  const auto run_fly = lander::sim::cli::AddFlyCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    // one clear line naming the option, exit status 2, before anything is written
+    std::fprintf(stderr, "lander: %s\n", e.what());
+    std::fprintf(stderr, "run 'lander --help' or 'lander SUBCOMMAND --help' for the options\n");
+    return 2;
+  }
+
+  try {
+    return run_fly();
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "lander: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,125 @@
+#include "sim/flight_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "sim/validation.h"
+
+namespace lander::sim {
+namespace {
+
+std::string CheckPositive(const char* field, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) {
+    if (!IsPositive(v[i])) {
+      return FieldError(std::string(field) + "[" + std::to_string(i) + "]", v[i], "must be > 0");
+    }
+  }
+  return "";
+}
+
+std::string CheckNonNegative(const char* field, const Eigen::Vector3d& v) {
+  for (int i = 0; i < 3; ++i) {
+    if (!IsNonNegative(v[i])) {
+      return FieldError(std::string(field) + "[" + std::to_string(i) + "]", v[i], "must be >= 0");
+    }
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string FlightControllerOptions::Validate() const {
+  for (const std::string& error :
+       {CheckPositive("attitude_gain", attitude_gain), CheckPositive("rate_gain", rate_gain),
+        CheckNonNegative("rate_integral_gain", rate_integral_gain),
+        CheckPositive("max_rate", max_rate)}) {
+    if (!error.empty()) return error;
+  }
+  if (!IsNonNegative(rate_integral_limit)) {
+    return FieldError("rate_integral_limit", rate_integral_limit, "must be >= 0");
+  }
+  return "";
+}
+
+FlightController::FlightController(const FlightControllerOptions& options,
+                                   const VehicleOptions& vehicle)
+    : options_(options), inertia_(vehicle.inertia), mixer_(vehicle) {
+  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+}
+
+void FlightController::SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint) {
+  setpoint_ = setpoint;
+}
+
+// tilt-prioritised quaternion attitude control (Brescianini, Hehn and D'Andrea 2013, as in PX4):
+// first turn the thrust axis z_B onto the desired one by the shortest rotation, then add only a
+// weighted share of the remaining yaw, so a large yaw error never tilts the vehicle.
+Eigen::Vector3d FlightController::AttitudeLoop(const Eigen::Quaterniond& q_W_B,
+                                               const Eigen::Quaterniond& q_W_B_desired) const {
+  const Eigen::Quaterniond q = q_W_B.normalized();
+  const Eigen::Quaterniond q_desired = q_W_B_desired.normalized();
+  const Eigen::Vector3d z_B = q * Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d z_B_desired = q_desired * Eigen::Vector3d::UnitZ();
+
+  // reduced desired attitude: current attitude with only its thrust axis corrected
+  Eigen::Quaterniond q_reduced = q_desired;
+  if (z_B.dot(z_B_desired) > -1.0 + 1e-6) {  // antiparallel: no unique shortest rotation
+    q_reduced = Eigen::Quaterniond::FromTwoVectors(z_B, z_B_desired) * q;
+  }
+
+  // the yaw still missing after the tilt correction, a rotation about the desired z_B
+  Eigen::Quaterniond q_mix = q_reduced.inverse() * q_desired;
+  if (q_mix.w() < 0.0) q_mix.coeffs() *= -1.0;
+  const double yaw_weight =
+      std::clamp(options_.attitude_gain.z() / options_.attitude_gain.x(), 0.0, 1.0);
+  const double half_yaw = std::atan2(q_mix.z(), q_mix.w());
+  const Eigen::Quaterniond q_yaw(std::cos(yaw_weight * half_yaw), 0.0, 0.0,
+                                 std::sin(yaw_weight * half_yaw));
+  const Eigen::Quaterniond q_target = q_reduced * q_yaw;
+
+  Eigen::Quaterniond q_error = q.inverse() * q_target;
+  if (q_error.w() < 0.0) q_error.coeffs() *= -1.0;
+  // 2 vec(q_e) is the rotation vector for small errors; the yaw gain was folded into the weight
+  Eigen::Vector3d gain = options_.attitude_gain;
+  gain.z() = options_.attitude_gain.z() / std::max(yaw_weight, 1e-6);
+  Eigen::Vector3d rate = 2.0 * q_error.vec().cwiseProduct(gain);
+  return rate.cwiseMax(-options_.max_rate).cwiseMin(options_.max_rate);
+}
+
+MixResult FlightController::Update(double dt, const Eigen::Quaterniond& q_W_B,
+                                   const Eigen::Vector3d& omega_B) {
+  using Mode = msgs::AttitudeThrustSetpoint::Mode;
+  if (setpoint_.mode == Mode::kMotorsOff) {
+    rate_integral_.setZero();
+    last_mix_ = MixResult{};
+    return last_mix_;
+  }
+
+  const Eigen::Vector3d rate_desired = setpoint_.mode == Mode::kAttitude
+                                           ? AttitudeLoop(q_W_B, setpoint_.q_W_B)
+                                           : setpoint_.body_rates_B;
+  const Eigen::Vector3d rate_error = rate_desired - omega_B;
+
+  // conditional integration (anti-windup): an axis the mixer could not serve last cycle
+  // stops integrating until it can
+  Eigen::Vector3d integrate = Eigen::Vector3d::Ones();
+  if (last_mix_.roll_pitch_scale < 1.0) integrate.head<2>().setZero();
+  if (last_mix_.yaw_scale < 1.0) integrate.z() = 0.0;
+  const double limit = options_.rate_integral_limit;
+  rate_integral_ +=
+      options_.rate_integral_gain.cwiseProduct(rate_error).cwiseProduct(integrate) * dt;
+  rate_integral_ = rate_integral_.cwiseMax(-limit).cwiseMin(limit);
+
+  // euler's rotation equation: tau = I alpha + omega x I omega
+  const Eigen::Vector3d angular_acceleration =
+      options_.rate_gain.cwiseProduct(rate_error) + rate_integral_;
+  const Eigen::Vector3d I_omega = inertia_.cwiseProduct(omega_B);
+  const Eigen::Vector3d torque_B =
+      inertia_.cwiseProduct(angular_acceleration) + omega_B.cross(I_omega);
+
+  last_mix_ = mixer_.Mix(setpoint_.thrust, torque_B);
+  return last_mix_;
+}
+
+}  // namespace lander::sim

@@ -1,0 +1,66 @@
+#include "sim/mujoco_model.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <mutex>
+#include <stdexcept>
+
+namespace lander::sim {
+namespace {
+
+void ReportError(const char* message) {
+  std::fprintf(stderr, "lander: mujoco error: %s\n", message);
+  std::fflush(stderr);
+  std::exit(3);
+}
+
+void ReportWarning(const char* message) {
+  std::fprintf(stderr, "lander: mujoco warning: %s\n", message);
+}
+
+// mjVFS holds fixed arrays for 2000 files: too big for the stack
+struct VfsDeleter {
+  void operator()(mjVFS* vfs) const {
+    mj_deleteVFS(vfs);
+    delete vfs;
+  }
+};
+
+}  // namespace
+
+void InstallMujocoHandlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_error = ReportError;
+    mju_user_warning = ReportWarning;
+  });
+}
+
+ModelPtr LoadMjcf(const std::string& xml, const std::string& name) {
+  InstallMujocoHandlers();
+  std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
+  mj_defaultVFS(vfs.get());
+  const std::string file = "model.xml";
+  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0) {
+    throw std::runtime_error(name + ": cannot hold the model in mujoco's virtual file system");
+  }
+  const int index = mj_findFileVFS(vfs.get(), file.c_str());
+  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+
+  char error[1024] = "";
+  ModelPtr model(mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error)));
+  if (!model) throw std::runtime_error(name + ": " + error);
+  return model;
+}
+
+int RequireId(const mjModel* m, mjtObj type, const char* name) {
+  const int id = mj_name2id(m, type, name);
+  if (id < 0) {
+    throw std::runtime_error(std::string("model has no ") + mju_type2Str(type) + " named '" + name +
+                             "'");
+  }
+  return id;
+}
+
+}  // namespace lander::sim

@@ -1,0 +1,38 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "sim/flight_controller.h"
+#include "sim/sensors/baro_model.h"
+#include "sim/sensors/battery_model.h"
+#include "sim/sensors/gps_model.h"
+#include "sim/sensors/imu_model.h"
+#include "sim/sensors/link_model.h"
+#include "sim/sensors/wind_model.h"
+#include "sim/vehicle_mjcf.h"
+#include "sim/vehicle_options.h"
+
+namespace lander::sim {
+
+// everything that defines one simulated flight except the world.
+struct SimOptions {
+  uint64_t seed = 0;            // every random stream derives from it (sim::RandomStream)
+  double physics_rate = 500.0;  // Hz, mujoco steps per second; the flight controller runs with it
+  double setpoint_rate = 50.0;  // Hz, how often the pilot is asked for a setpoint (<= 100)
+  StartPose start;              // where the vehicle rests at t = 0
+
+  VehicleOptions vehicle;
+  FlightControllerOptions flight_controller;
+  ImuOptions imu;
+  BaroOptions baro;
+  GpsOptions gps;
+  BatteryOptions battery;
+  LinkOptions link;
+  WindOptions wind;
+
+  // "" when valid, else the first offending field with its path, e.g. "vehicle.mass = -1: ..."
+  std::string Validate() const;
+};
+
+}  // namespace lander::sim

@@ -1,0 +1,106 @@
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "autonomy/msgs/attitude_thrust_setpoint.h"
+#include "autonomy/msgs/baro_sample.h"
+#include "autonomy/msgs/battery_status.h"
+#include "autonomy/msgs/gps_fix.h"
+#include "autonomy/msgs/imu_sample.h"
+#include "autonomy/msgs/link_status.h"
+#include "sim/contact_monitor.h"
+#include "sim/mujoco_model.h"
+#include "sim/rate_scheduler.h"
+#include "sim/sim_options.h"
+#include "sim/world_mjcf.h"
+
+namespace lander::sim {
+
+// the true state of the vehicle; stays inside sim/ (scoring, tests, the demo pilot).
+struct GroundTruth {
+  double t = 0.0;                                 // s
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // m, body origin in W
+  Eigen::Quaterniond q_W_B = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();      // m/s, body origin velocity in W
+  Eigen::Vector3d omega_B = Eigen::Vector3d::Zero();  // rad/s, angular rate in B
+  RotorThrusts rotor_thrust{};                        // N, actual (lagged) thrust per rotor
+  Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();   // m/s, air velocity at the vehicle
+};
+
+// the sensor messages that fell due in one physics step (each empty when not due).
+struct StepEvents {
+  std::optional<msgs::ImuSample> imu;
+  std::optional<msgs::BaroSample> baro;
+  std::optional<msgs::GpsFix> gps;
+  std::optional<msgs::BatteryStatus> battery;
+  std::optional<msgs::LinkStatus> link;
+  bool setpoint_due = false;  // the pilot should send a new setpoint now
+};
+
+enum class SimStatus {
+  kOk,
+  kDiverged,  // mujoco met a non-finite state and reset it: the run is void
+};
+
+// the lockstep loop of one vehicle in one world. each Step() advances physics by one step:
+// collision and kinematics at time t, the flight controller and external forces, then
+// integration to t + dt; sensor messages due at t are returned. mujoco model and data are
+// owned here; same options and seed give bit-identical runs.
+class Simulator {
+ public:
+  // throws std::invalid_argument for invalid options, std::runtime_error for a bad world
+  Simulator(const SimOptions& options, const WorldMjcf& world);
+
+  StepEvents Step();
+
+  // the flight controller holds it from the next step on
+  void SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint);
+
+  double time() const { return data_->time; }               // s
+  double timestep() const { return model_->opt.timestep; }  // s
+  int64_t step_count() const { return step_; }
+  const SimOptions& options() const { return options_; }
+  const GroundTruth& truth() const { return truth_; }
+  const ContactReport& contacts() const { return contacts_.report(); }
+  const msgs::BatteryStatus battery() const { return battery_.Status(time()); }
+  SimStatus status() const { return status_; }
+
+  const mjModel* model() const { return model_.get(); }
+  const mjData* data() const { return data_.get(); }
+
+ private:
+  void ReadTruth();
+  void ApplyAirForces();
+
+  SimOptions options_;
+  ModelPtr model_;
+  DataPtr data_;
+  int vehicle_body_;
+  int vehicle_qpos_;  // address of the free joint in qpos
+  int vehicle_dof_;   // address of the free joint in qvel
+  int accelerometer_adr_;
+  int gyro_adr_;
+
+  FlightController flight_controller_;
+  ContactMonitor contacts_;
+  ImuModel imu_;
+  BaroModel baro_;
+  GpsModel gps_;
+  BatteryModel battery_;
+  LinkModel link_;
+  WindModel wind_;
+
+  RateScheduler scheduler_;
+  int imu_event_, baro_event_, gps_event_, battery_event_, link_event_, setpoint_event_;
+
+  int64_t step_ = 0;
+  GroundTruth truth_;
+  SimStatus status_ = SimStatus::kOk;
+};
+
+}  // namespace lander::sim

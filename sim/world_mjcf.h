@@ -1,0 +1,17 @@
+#pragma once
+
+#include <string>
+
+namespace lander::sim {
+
+// the part of a MuJoCo model that is the world: MJCF fragments spliced into the model next to
+// the vehicle. the worlds module generates these; FlatWorld() is the analytic test world.
+struct WorldMjcf {
+  std::string assets;     // children of <asset>: textures, materials, meshes, hfields
+  std::string worldbody;  // children of <worldbody>: static geoms, lights
+};
+
+// an infinite flat plane at z = 0 with a checker texture
+WorldMjcf FlatWorld();
+
+}  // namespace lander::sim

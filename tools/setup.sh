@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs everything lander needs on Debian 12, as root. Idempotent and non-interactive:
+# a second run only checks that the packages are present.
+set -euo pipefail
+
+packages=(
+  # toolchain
+  build-essential cmake ninja-build pkg-config git
+  # simulation and rendering
+  libmujoco-dev libqhull-dev libosmesa6-dev
+  # autonomy
+  libeigen3-dev libopencv-dev liboctomap-dev libompl-dev libnlopt-cxx-dev libnanoflann-dev
+  # assets, configuration, command line
+  libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}"
+  export DEBIAN_FRONTEND=noninteractive
+  apt-get update -qq
+  apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} packages present"
+fi
