@@ -2,6 +2,7 @@ add_subdirectory(sensors)
 
 lander_add_module(sim
   SOURCES
+    camera_options.cc
     contact_monitor.cc
     demo_pilot.cc
     flight_controller.cc

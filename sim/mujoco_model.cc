@@ -37,16 +37,23 @@ void InstallMujocoHandlers() {
   });
 }
 
-ModelPtr LoadMjcf(const std::string& xml, const std::string& name) {
+ModelPtr LoadMjcf(const std::string& xml, const std::map<std::string, std::string>& files,
+                  const std::string& name) {
   InstallMujocoHandlers();
   std::unique_ptr<mjVFS, VfsDeleter> vfs(new mjVFS);
   mj_defaultVFS(vfs.get());
-  const std::string file = "model.xml";
-  if (mj_makeEmptyFileVFS(vfs.get(), file.c_str(), static_cast<int>(xml.size())) != 0) {
-    throw std::runtime_error(name + ": cannot hold the model in mujoco's virtual file system");
-  }
-  const int index = mj_findFileVFS(vfs.get(), file.c_str());
-  std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  const std::string file = "lander_model.xml";
+  auto add = [&](const std::string& file_name, const std::string& bytes) {
+    if (file_name.size() >= mjMAXVFSNAME ||
+        mj_makeEmptyFileVFS(vfs.get(), file_name.c_str(), static_cast<int>(bytes.size())) != 0) {
+      throw std::runtime_error(name + ": cannot hold '" + file_name +
+                               "' in mujoco's virtual file system (full, duplicate or long name)");
+    }
+    std::memcpy(vfs->filedata[mj_findFileVFS(vfs.get(), file_name.c_str())], bytes.data(),
+                bytes.size());
+  };
+  add(file, xml);
+  for (const auto& [file_name, bytes] : files) add(file_name, bytes);
 
   char error[1024] = "";
   ModelPtr model(mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error)));

@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <map>
 #include <memory>
 #include <string>
 
@@ -21,9 +22,11 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 // reported and the run goes on. safe to call more than once.
 void InstallMujocoHandlers();
 
-// compiles an MJCF document held in memory (through a virtual file system, so nothing is written
-// to disk); throws std::runtime_error carrying mujoco's message and the document's name
-ModelPtr LoadMjcf(const std::string& xml, const std::string& name);
+// compiles an MJCF document held in memory, with the files it names (bare name -> bytes), through
+// a virtual file system, so nothing is written to disk; throws std::runtime_error carrying
+// mujoco's message and the document's name
+ModelPtr LoadMjcf(const std::string& xml, const std::map<std::string, std::string>& files,
+                  const std::string& name);
 
 // id of a named object, or throws std::runtime_error naming what is missing
 int RequireId(const mjModel* m, mjtObj type, const char* name);

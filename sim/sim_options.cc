@@ -22,10 +22,15 @@ std::string SimOptions::Validate() const {
   if (!start.p_W.allFinite()) return FieldError("start.p_W", start.p_W.norm(), "must be finite");
   if (!std::isfinite(start.yaw)) return FieldError("start.yaw", start.yaw, "must be finite");
   const std::pair<const char*, std::string> parts[] = {
-      {"vehicle", vehicle.Validate()}, {"flight_controller", flight_controller.Validate()},
-      {"imu", imu.Validate()},         {"baro", baro.Validate()},
-      {"gps", gps.Validate()},         {"battery", battery.Validate()},
-      {"link", link.Validate()},       {"wind", wind.Validate()}};
+      {"vehicle", vehicle.Validate()},
+      {"camera", camera.Validate()},
+      {"flight_controller", flight_controller.Validate()},
+      {"imu", imu.Validate()},
+      {"baro", baro.Validate()},
+      {"gps", gps.Validate()},
+      {"battery", battery.Validate()},
+      {"link", link.Validate()},
+      {"wind", wind.Validate()}};
   for (const auto& [prefix, error] : parts) {
     if (!error.empty()) return Prefixed(prefix, error);
   }
@@ -35,6 +40,9 @@ std::string SimOptions::Validate() const {
       {"gps.rate", gps.rate},           {"battery.rate", battery.rate}, {"link.rate", link.rate}};
   for (const auto& [field, rate] : rates) {
     if (rate > physics_rate) return FieldError(field, rate, "must not exceed physics_rate");
+  }
+  if (camera.drop >= vehicle.gear_height - vehicle.foot_radius) {
+    return FieldError("camera.drop", camera.drop, "must keep the cameras above the feet");
   }
   return "";
 }

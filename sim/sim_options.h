@@ -3,6 +3,7 @@
 #include <cstdint>
 #include <string>
 
+#include "sim/camera_options.h"
 #include "sim/flight_controller.h"
 #include "sim/sensors/baro_model.h"
 #include "sim/sensors/battery_model.h"
@@ -23,6 +24,7 @@ struct SimOptions {
   StartPose start;              // where the vehicle rests at t = 0
 
   VehicleOptions vehicle;
+  StereoCameraOptions camera;
   FlightControllerOptions flight_controller;
   ImuOptions imu;
   BaroOptions baro;

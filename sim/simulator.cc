@@ -20,8 +20,9 @@ int SensorAddress(const mjModel* m, const char* name) {
 
 Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
     : options_(Validated(options)),
-      model_(LoadMjcf(BuildMjcf(world, options.vehicle, options.start, 1.0 / options.physics_rate),
-                      "simulation model")),
+      model_(LoadMjcf(BuildMjcf(world, options.vehicle, options.camera, options.start,
+                                1.0 / options.physics_rate),
+                      world.files, "simulation model")),
       data_(mj_makeData(model_.get())),
       vehicle_body_(RequireId(model_.get(), mjOBJ_BODY, mjcf_names::kVehicleBody)),
       vehicle_qpos_(model_->jnt_qposadr[model_->body_jntadr[vehicle_body_]]),
@@ -42,6 +43,7 @@ Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
   gps_event_ = scheduler_.Add(options.gps.rate);
   battery_event_ = scheduler_.Add(options.battery.rate);
   link_event_ = scheduler_.Add(options.link.rate);
+  camera_event_ = scheduler_.Add(options.camera.rate);
   setpoint_event_ = scheduler_.Add(options.setpoint_rate);
   mj_forward(model_.get(), data_.get());
   ReadTruth();
@@ -109,6 +111,7 @@ StepEvents Simulator::Step() {
   if (scheduler_.Due(gps_event_, step_)) events.gps = gps_.Measure(t, truth_.p_W);
   if (scheduler_.Due(battery_event_, step_)) events.battery = battery_.Status(t);
   if (scheduler_.Due(link_event_, step_)) events.link = link_.Status(t);
+  events.camera_due = scheduler_.Due(camera_event_, step_);
   events.setpoint_due = scheduler_.Due(setpoint_event_, step_);
 
   for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {

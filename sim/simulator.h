@@ -39,6 +39,7 @@ struct StepEvents {
   std::optional<msgs::GpsFix> gps;
   std::optional<msgs::BatteryStatus> battery;
   std::optional<msgs::LinkStatus> link;
+  bool camera_due = false;    // a stereo frame should be rendered at this state
   bool setpoint_due = false;  // the pilot should send a new setpoint now
 };
 
@@ -96,7 +97,8 @@ class Simulator {
   WindModel wind_;
 
   RateScheduler scheduler_;
-  int imu_event_, baro_event_, gps_event_, battery_event_, link_event_, setpoint_event_;
+  int imu_event_, baro_event_, gps_event_, battery_event_, link_event_, camera_event_,
+      setpoint_event_;
 
   int64_t step_ = 0;
   GroundTruth truth_;

@@ -33,8 +33,8 @@ std::string Num(double x) {
 
 }  // namespace
 
-std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v, const StartPose& start,
-                      double timestep) {
+std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
+                      const StereoCameraOptions& camera, const StartPose& start, double timestep) {
   namespace n = mjcf_names;
   const RotorLayout layout = RotorLayout::QuadX(v.arm_length);
   const double rotor_z = 0.05;  // rotor plane above the body origin
@@ -50,11 +50,18 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v, const Sta
   R_B_C.col(1) = -Eigen::Vector3d::UnitX();
   R_B_C.col(2) = -Eigen::Vector3d::UnitZ();
   const Eigen::Quaterniond q_B_C(R_B_C);
+  const Eigen::Quaterniond q_B_camera = q_B_C * Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX());
 
   std::ostringstream x;
   x << "<mujoco model=\"lander\">\n"
     << "  <compiler angle=\"radian\"/>\n"
     << "  <option timestep=\"" << Num(timestep) << "\" gravity=\"0 0 " << Num(-kGravity) << "\"/>\n"
+    << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
+    << "  <visual>\n"
+    << "    <global offwidth=\"" << camera.width << "\" offheight=\"" << camera.height << "\"/>\n"
+    << "    <quality offsamples=\"0\"/>\n"
+    << "    <map znear=\"" << Num(camera.znear) << "\" zfar=\"" << Num(camera.zfar) << "\"/>\n"
+    << "  </visual>\n"
     << "  <asset>" << world.assets << "\n  </asset>\n"
     << "  <worldbody>" << world.worldbody << "\n"
     << "    <body name=\"" << n::kVehicleBody << "\" pos=\"" << Vec(p_W_body) << "\" quat=\""
@@ -85,12 +92,17 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v, const Sta
       << Num(v.foot_radius) << "\" pos=\"" << Vec(foot) << "\" friction=\"" << Num(v.foot_friction)
       << " 0.005 0.0001\" rgba=\".1 .1 .1 1\"/>\n";
   }
-  const double half_baseline = 0.5 * v.stereo_baseline;
-  x << "      <site name=\"" << n::kStereoLeftSite << "\" pos=\""
-    << Vec({0, half_baseline, -v.camera_drop}) << "\" quat=\"" << Quat(q_B_C) << "\"/>\n"
-    << "      <site name=\"" << n::kStereoRightSite << "\" pos=\""
-    << Vec({0, -half_baseline, -v.camera_drop}) << "\" quat=\"" << Quat(q_B_C) << "\"/>\n"
-    << "    </body>\n"
+  const double half_baseline = 0.5 * camera.baseline;
+  const std::pair<const char*, double> eyes[] = {{n::kStereoLeft, half_baseline},
+                                                 {n::kStereoRight, -half_baseline}};
+  for (const auto& [name, y] : eyes) {
+    const Eigen::Vector3d p_B(0, y, -camera.drop);
+    x << "      <site name=\"" << name << "\" pos=\"" << Vec(p_B) << "\" quat=\"" << Quat(q_B_C)
+      << "\"/>\n"
+      << "      <camera name=\"" << name << "\" pos=\"" << Vec(p_B) << "\" quat=\""
+      << Quat(q_B_camera) << "\" fovy=\"" << Num(camera.fovy) << "\"/>\n";
+  }
+  x << "    </body>\n"
     << "  </worldbody>\n"
     << "  <actuator>\n";
   // thrust along the rotor axis plus the rotor's reaction torque about it; dyntype "filter"

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "sim/camera_options.h"
 #include "sim/vehicle_options.h"
 #include "sim/world_mjcf.h"
 
@@ -18,9 +19,11 @@ inline constexpr char kGyro[] = "imu_gyro";
 inline constexpr char kFootPrefix[] = "foot";    // foot0..foot3: touching the world is landing
 inline constexpr char kLegPrefix[] = "leg";      // gear struts: not a crash, but not feet either
 inline constexpr char kRotorPrefix[] = "rotor";  // rotor discs (geoms) and thrust sites
-// stereo optical centres; each site frame is the OpenCV optical frame C of that camera
-inline constexpr char kStereoLeftSite[] = "stereo_left";
-inline constexpr char kStereoRightSite[] = "stereo_right";
+// the stereo pair: a site and a camera of the same name for each. a site frame is the OpenCV
+// optical frame C of its camera; the mujoco camera looks along its own -z with +y up, i.e. it is
+// C turned 180 degrees about x_C
+inline constexpr char kStereoLeft[] = "stereo_left";
+inline constexpr char kStereoRight[] = "stereo_right";
 }  // namespace mjcf_names
 
 // where the vehicle starts: the point on the ground below its body origin, and its heading
@@ -30,8 +33,10 @@ struct StartPose {
 };
 
 // the whole MJCF document: world plus vehicle (free body, rotors as site actuators with a
-// first-order lag, imu sensors), integrated at the given timestep (s)
-std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& vehicle, const StartPose& start,
-                      double timestep);
+// first-order lag, imu sensors, the stereo cameras), integrated at the given timestep (s).
+// depth-buffer clip planes are absolute metres (the model's extent is fixed at 1), and the
+// off-screen buffer is the camera's size without multisampling, as depth needs
+std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& vehicle,
+                      const StereoCameraOptions& camera, const StartPose& start, double timestep);
 
 }  // namespace lander::sim

@@ -41,17 +41,13 @@ std::string VehicleOptions::Validate() const {
     return FieldError("drag_quadratic", drag_quadratic, "must be >= 0");
   }
   if (!IsPositive(foot_radius)) return FieldError("foot_radius", foot_radius, "must be > 0");
-  if (!IsPositive(gear_height) || gear_height <= camera_drop + foot_radius) {
-    return FieldError("gear_height", gear_height, "must exceed camera_drop + foot_radius");
+  if (!IsPositive(gear_height) || gear_height <= 0.05 + foot_radius) {
+    return FieldError("gear_height", gear_height, "must exceed 0.05 m (body) + foot_radius");
   }
   if (!IsPositive(gear_half_span)) {
     return FieldError("gear_half_span", gear_half_span, "must be > 0");
   }
   if (!IsPositive(foot_friction)) return FieldError("foot_friction", foot_friction, "must be > 0");
-  if (!IsPositive(stereo_baseline)) {
-    return FieldError("stereo_baseline", stereo_baseline, "must be > 0");
-  }
-  if (!IsPositive(camera_drop)) return FieldError("camera_drop", camera_drop, "must be > 0");
   return "";
 }
 

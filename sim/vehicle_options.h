@@ -30,11 +30,6 @@ struct VehicleOptions {
   double foot_radius = 0.02;     // m
   double foot_friction = 1.0;    // sliding friction coefficient of the feet
 
-  // downward stereo pair: optical centres at ±stereo_baseline/2 along y_B, the left camera on
-  // the body's left (+y_B), the right one on its right (−y_B)
-  double stereo_baseline = 0.12;  // m
-  double camera_drop = 0.08;      // m, optical centres below the body origin
-
   // "" when valid, else the first offending field and why
   std::string Validate() const;
 

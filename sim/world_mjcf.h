@@ -1,5 +1,6 @@
 #pragma once
 
+#include <map>
 #include <string>
 
 namespace lander::sim {
@@ -9,6 +10,9 @@ namespace lander::sim {
 struct WorldMjcf {
   std::string assets;     // children of <asset>: textures, materials, meshes, hfields
   std::string worldbody;  // children of <worldbody>: static geoms, lights
+  // files the fragments name (file="..." of meshes, textures, hfields): bare name -> bytes.
+  // they go into mujoco's virtual file system, so nothing needs to be on disk
+  std::map<std::string, std::string> files;
 };
 
 // an infinite flat plane at z = 0 with a checker texture

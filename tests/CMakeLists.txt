@@ -1,16 +1,7 @@
-lander_add_test(sim_test LABEL sim
-  SOURCES
-    sim/flight_test.cc
-    sim/fly_demo_test.cc
-    sim/mixer_test.cc
-    sim/rate_scheduler_test.cc
-    sim/sensors_test.cc
-    sim/vehicle_options_test.cc
-    sim/wind_model_test.cc
-  DEPS lander::sim)
-
-add_test(NAME sim.cli_rejects_bad_options
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sim/cli_test.sh $<TARGET_FILE:lander>)
-set_tests_properties(sim.cli_rejects_bad_options PROPERTIES LABELS sim)
-
+# lander_bench first: each module's tests folder adds its benchmarks to it
 add_subdirectory(bench)
+add_subdirectory(sim)
+
+add_test(NAME autonomy.no_simulator_includes
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/autonomy_boundary_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(autonomy.no_simulator_includes PROPERTIES LABELS boundary)

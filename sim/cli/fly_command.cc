@@ -41,7 +41,7 @@ const CLI::Validator kVector3(
 
 }  // namespace
 
-std::function<int()> AddFlyCommand(CLI::App& app) {
+Command AddFlyCommand(CLI::App& app) {
   auto args = std::make_shared<FlyArguments>();
   CLI::App* fly = app.add_subcommand(
       "fly",
@@ -66,22 +66,22 @@ std::function<int()> AddFlyCommand(CLI::App& app) {
       ->check(kVector3);
   fly->add_option("--out", args->out, "output directory (created if missing)")->required();
 
-  return [fly, args]() -> int {
-    if (!fly->parsed()) return -1;
-    FlyOptions options;
-    options.seed = args->seed;
-    options.duration = args->duration;
-    options.takeoff_altitude = args->takeoff_altitude;
-    for (const std::string& text : args->gotos) options.waypoints_W.push_back(*ParseVector3(text));
-    if (!args->wind.empty()) options.wind_W = *ParseVector3(args->wind);
+  return {fly, [args]() -> int {
+            FlyOptions options;
+            options.seed = args->seed;
+            options.duration = args->duration;
+            options.takeoff_altitude = args->takeoff_altitude;
+            for (const std::string& text : args->gotos)
+              options.waypoints_W.push_back(*ParseVector3(text));
+            if (!args->wind.empty()) options.wind_W = *ParseVector3(args->wind);
 
-    const FlyResult result = RunFly(options);
-    WriteFlyOutputs(result, args->out);
-    std::printf("lander fly: %s, wrote %s/trajectory.csv and %s/summary.json\n",
-                result.summary["status"].get<std::string>().c_str(), args->out.c_str(),
-                args->out.c_str());
-    return result.ok ? 0 : 1;
-  };
+            const FlyResult result = RunFly(options);
+            WriteFlyOutputs(result, args->out);
+            std::printf("lander fly: %s, wrote %s/trajectory.csv and %s/summary.json\n",
+                        result.summary["status"].get<std::string>().c_str(), args->out.c_str(),
+                        args->out.c_str());
+            return result.ok ? 0 : 1;
+          }};
 }
 
 }  // namespace lander::sim::cli

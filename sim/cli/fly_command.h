@@ -1,12 +1,10 @@
 #pragma once
 
-#include <CLI/CLI.hpp>
-#include <functional>
+#include "sim/cli/command.h"
 
 namespace lander::sim::cli {
 
-// registers `lander fly` on app; the returned callable runs it after a successful parse and
-// gives the process exit status
-std::function<int()> AddFlyCommand(CLI::App& app);
+// registers `lander fly` on app
+Command AddFlyCommand(CLI::App& app);
 
 }  // namespace lander::sim::cli

@@ -10,7 +10,10 @@ int main(int argc, char** argv) {
   lander::sim::InstallMujocoHandlers();
   CLI::App app("lander: simulation-in-the-loop testbed for vision-based UAV landing on rubble");
   app.require_subcommand(1);
-  const auto run_fly = lander::sim::cli::AddFlyCommand(app);
+  namespace cli = lander::sim::cli;
+  const cli::Command commands[] = {
+      cli::AddFlyCommand(app),
+  };
 
   try {
     app.parse(argc, argv);
@@ -26,7 +29,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    return run_fly();
+    for (const cli::Command& command : commands) {
+      if (command.app->parsed()) return command.run();
+    }
+    return 2;  // unreachable: require_subcommand(1) has thrown already
   } catch (const std::exception& e) {
     std::fprintf(stderr, "lander: %s\n", e.what());
     return 1;

@@ -109,16 +109,31 @@ TEST(Flight, NinetyDegreeYawCouplesLessThanOneDegreeIntoRollAndPitch) {
   EXPECT_NEAR(Yaw(sim.truth().q_W_B), M_PI / 2, 1.0 * kDeg);  // and it did turn
 }
 
+TEST(Flight, BodyRateSetpointIsTracked) {
+  const SimOptions options = InAir(30.0);
+  Simulator sim(options, FlatWorld());
+  const double weight = options.vehicle.mass * kGravity;
+  sim.SetSetpoint(Attitude(Eigen::Quaterniond::Identity(), weight));
+  RunFor(sim, 1.0, [](Simulator&) {});
+  msgs::AttitudeThrustSetpoint rates;
+  rates.mode = msgs::AttitudeThrustSetpoint::Mode::kBodyRates;
+  rates.body_rates_B = Eigen::Vector3d(0.0, 0.0, 1.0);  // a pure yaw rate of 1 rad/s
+  rates.thrust = weight;
+  sim.SetSetpoint(rates);
+  RunFor(sim, 2.0, [](Simulator&) {});
+  EXPECT_NEAR(sim.truth().omega_B.z(), 1.0, 0.02);
+  EXPECT_LT(sim.truth().omega_B.head<2>().norm(), 0.02);
+}
+
 TEST(Flight, WithMotorsOffItFallsAtG) {
   SimOptions options = InAir(50.0);
   options.vehicle.drag_linear = 0.0;  // a vacuum: gravity alone
   options.vehicle.drag_quadratic = 0.0;
   Simulator sim(options, FlatWorld());
-  std::vector<double> specific_force_z;
   RunFor(sim, 0.1, [](Simulator&) {});
   const double t0 = sim.truth().t;
   const double v0 = sim.truth().v_W.z();
-  RunFor(sim, 1.0, [&](Simulator& s) { (void)s; });
+  RunFor(sim, 1.0, [](Simulator&) {});
   const double acceleration = (sim.truth().v_W.z() - v0) / (sim.truth().t - t0);
   EXPECT_NEAR(-acceleration, kGravity, 0.01 * kGravity);
   EXPECT_TRUE(sim.truth().v_W.head<2>().isZero(1e-9));
@@ -211,11 +226,11 @@ TEST(Flight, StereoSitesAreADownwardPairWithTheConfiguredBaseline) {
   Simulator sim(options, FlatWorld());
   const mjModel* m = sim.model();
   const mjData* d = sim.data();
-  const int left = RequireId(m, mjOBJ_SITE, mjcf_names::kStereoLeftSite);
-  const int right = RequireId(m, mjOBJ_SITE, mjcf_names::kStereoRightSite);
+  const int left = RequireId(m, mjOBJ_SITE, mjcf_names::kStereoLeft);
+  const int right = RequireId(m, mjOBJ_SITE, mjcf_names::kStereoRight);
   const Eigen::Map<const Eigen::Vector3d> p_left(d->site_xpos + 3 * left);
   const Eigen::Map<const Eigen::Vector3d> p_right(d->site_xpos + 3 * right);
-  EXPECT_NEAR((p_right - p_left).norm(), options.vehicle.stereo_baseline, 1e-12);
+  EXPECT_NEAR((p_right - p_left).norm(), options.camera.baseline, 1e-12);
   // site frames are the optical frame: z_C down, and the right camera at +x_C of the left
   const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R_W_C(d->site_xmat +
                                                                              9 * left);
