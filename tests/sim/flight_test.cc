@@ -3,6 +3,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "sim/demo_pilot.h"
@@ -24,6 +25,11 @@ double Pitch(const Eigen::Quaterniond& q) {
 double Yaw(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d R = q.toRotationMatrix();
   return std::atan2(R(1, 0), R(0, 0));
+}
+
+// prints a measured figure, so a test run shows how far inside its bound each property is
+void Report(const char* what, double value, const char* unit) {
+  std::printf("  measured %s: %.4g %s\n", what, value, unit);
 }
 
 SimOptions InAir(double height) {
@@ -63,6 +69,8 @@ TEST(Flight, HoverAtThreeMetresHoldsAltitudeAndPosition) {
     max_altitude_error = std::max(max_altitude_error, std::abs(s.truth().p_W.z() - 3.0));
     max_horizontal_error = std::max(max_horizontal_error, s.truth().p_W.head<2>().norm());
   });
+  Report("max altitude error", max_altitude_error, "m");
+  Report("max horizontal error", max_horizontal_error, "m");
   EXPECT_LE(max_altitude_error, 0.05);
   EXPECT_LE(max_horizontal_error, 0.1);
   EXPECT_FALSE(sim.contacts().ever_crash_contact);
@@ -86,6 +94,8 @@ TEST(Flight, TenDegreeRollStepSettlesWithinHalfASecond) {
     if (s.truth().t - t0 >= 0.5)
       worst_after_settling = std::max(worst_after_settling, std::abs(roll - step));
   });
+  Report("roll overshoot", (peak / step - 1.0) * 100.0, "%");
+  Report("worst roll error from 0.5 s on", worst_after_settling / kDeg, "deg");
   EXPECT_LT(peak, 1.2 * step) << "overshoot " << (peak / step - 1.0) * 100 << "%";
   // settled: inside a 5% band of the step from 0.5 s on
   EXPECT_LE(worst_after_settling, 0.05 * step) << worst_after_settling / kDeg << " deg";
@@ -105,8 +115,32 @@ TEST(Flight, NinetyDegreeYawCouplesLessThanOneDegreeIntoRollAndPitch) {
     const Eigen::Quaterniond& q = s.truth().q_W_B;
     max_tilt = std::max({max_tilt, std::abs(Roll(q)), std::abs(Pitch(q))});
   });
+  Report("roll/pitch during the 90 deg yaw", max_tilt / kDeg, "deg");
   EXPECT_LT(max_tilt, 1.0 * kDeg) << max_tilt / kDeg << " deg";
   EXPECT_NEAR(Yaw(sim.truth().q_W_B), M_PI / 2, 1.0 * kDeg);  // and it did turn
+}
+
+TEST(Flight, NinetyDegreeYawFromATiltedAttitudeKeepsTheThrustAxis) {
+  // a yaw about the body axis while tilted 8 degrees: a controller that mixes yaw error into
+  // roll and pitch would swing the thrust axis away from where it points
+  const SimOptions options = InAir(60.0);
+  Simulator sim(options, FlatWorld());
+  const double weight = options.vehicle.mass * kGravity;
+  const Eigen::Quaterniond tilted(
+      Eigen::AngleAxisd(8.0 * kDeg, Eigen::Vector3d(1, 1, 0).normalized()));
+  sim.SetSetpoint(Attitude(tilted, weight));
+  RunFor(sim, 1.0, [](Simulator&) {});
+  const Eigen::Vector3d z_B_held = tilted * Eigen::Vector3d::UnitZ();
+  const Eigen::Quaterniond yawed = tilted * Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ());
+  sim.SetSetpoint(Attitude(yawed, weight));
+  double max_deviation = 0.0;
+  RunFor(sim, 4.0, [&](Simulator& s) {
+    const Eigen::Vector3d z_B = s.truth().q_W_B * Eigen::Vector3d::UnitZ();
+    max_deviation = std::max(max_deviation, std::acos(std::clamp(z_B.dot(z_B_held), -1.0, 1.0)));
+  });
+  Report("thrust-axis swing during the 90 deg yaw", max_deviation / kDeg, "deg");
+  EXPECT_LT(max_deviation, 1.0 * kDeg);
+  EXPECT_LT(sim.truth().q_W_B.angularDistance(yawed), 1.0 * kDeg);  // and it did turn
 }
 
 TEST(Flight, BodyRateSetpointIsTracked) {
@@ -135,6 +169,7 @@ TEST(Flight, WithMotorsOffItFallsAtG) {
   const double v0 = sim.truth().v_W.z();
   RunFor(sim, 1.0, [](Simulator&) {});
   const double acceleration = (sim.truth().v_W.z() - v0) / (sim.truth().t - t0);
+  Report("free-fall acceleration", -acceleration, "m/s^2");
   EXPECT_NEAR(-acceleration, kGravity, 0.01 * kGravity);
   EXPECT_TRUE(sim.truth().v_W.head<2>().isZero(1e-9));
 }
@@ -175,6 +210,7 @@ TEST(Flight, LandingAtHalfAMetrePerSecondRestsOnFourFeet) {
   });
   const ContactReport& contacts = sim.contacts();
   ASSERT_GE(contacts.touchdown_count, 1);
+  Report("impact speed", -contacts.impact_velocity_W.z(), "m/s");
   EXPECT_NEAR(-contacts.impact_velocity_W.z(), 0.5, 0.1);
   EXPECT_EQ(contacts.FeetInContact(), 4);
   EXPECT_FALSE(contacts.ever_crash_contact) << contacts.first_crash_part;
@@ -212,6 +248,9 @@ TEST(Flight, ImuAtRestReadsGravityOnBodyZ) {
   const auto [f_mean, f_sigma] = mean_and_sigma(f);
   const auto [w_mean, w_sigma] = mean_and_sigma(w);
   const double n = f.size();
+  Report("mean specific force z", f_mean.z(), "m/s^2");
+  Report("accel noise sigma x / option", f_sigma.x() / model.AccelNoiseSigma(), "");
+  Report("gyro noise sigma x / option", w_sigma.x() / model.GyroNoiseSigma(), "");
   EXPECT_NEAR(f_mean.z(), kGravity, 4.0 * model.AccelNoiseSigma() / std::sqrt(n));
   EXPECT_NEAR(f_mean.head<2>().norm(), 0.0, 6.0 * model.AccelNoiseSigma() / std::sqrt(n));
   for (int i = 0; i < 3; ++i) {
