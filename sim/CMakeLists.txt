@@ -15,7 +15,7 @@ lander_add_module(sim
     vehicle_mjcf.cc
     vehicle_options.cc
     world_mjcf.cc
-  DEPS lander::msgs lander::sim_sensors mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
+  DEPS lander::core lander::msgs lander::sim_sensors mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 add_library(lander_sim_cli STATIC cli/fly_command.cc cli/vector_option.cc)
 target_link_libraries(lander_sim_cli PUBLIC lander::sim CLI11::CLI11)

@@ -8,7 +8,7 @@
 
 #include "sim/demo_pilot.h"
 #include "sim/simulator.h"
-#include "sim/validation.h"
+#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "sim/validation.h"
+#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "sim/validation.h"
+#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 

@@ -1,6 +1,8 @@
 # lander_bench first: each module's tests folder adds its benchmarks to it
 add_subdirectory(bench)
 add_subdirectory(sim)
+add_subdirectory(estimation)
+add_subdirectory(mapping)
 
 add_test(NAME autonomy.no_simulator_includes
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/autonomy_boundary_test.sh ${PROJECT_SOURCE_DIR})

@@ -9,7 +9,7 @@ packages=(
   # simulation and rendering
   libmujoco-dev libqhull-dev libosmesa6-dev
   # autonomy
-  libeigen3-dev libopencv-dev liboctomap-dev libompl-dev libnlopt-cxx-dev libnanoflann-dev
+  libeigen3-dev libboost-dev libopencv-dev liboctomap-dev libompl-dev libnlopt-cxx-dev libnanoflann-dev
   # assets, configuration, command line
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   # tests and benchmarks

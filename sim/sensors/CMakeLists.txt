@@ -7,4 +7,4 @@ lander_add_module(sim_sensors
     imu_model.cc
     link_model.cc
     wind_model.cc
-  DEPS lander::msgs Eigen3::Eigen)
+  DEPS lander::core lander::msgs Eigen3::Eigen)

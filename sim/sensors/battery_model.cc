@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "sim/validation.h"
+#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "sim/validation.h"
+#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 

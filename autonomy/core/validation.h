@@ -5,7 +5,7 @@
 #include <string>
 #include <string_view>
 
-namespace lander::sim {
+namespace lander {
 
 // the message an Options::Validate() returns for a field that breaks its rule, e.g.
 // "mass = -1: must be > 0". Validate() returns "" when every field is valid.
@@ -19,4 +19,4 @@ inline std::string FieldError(std::string_view field, double value, std::string_
 inline bool IsPositive(double x) { return std::isfinite(x) && x > 0.0; }
 inline bool IsNonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 
-}  // namespace lander::sim
+}  // namespace lander

@@ -1,0 +1,2 @@
+# small header-only pieces every module shares: option validation messages
+lander_add_module(core)

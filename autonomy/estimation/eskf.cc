@@ -1,0 +1,203 @@
+#include "autonomy/estimation/eskf.h"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <stdexcept>
+
+#include "autonomy/estimation/chi_square.h"
+#include "autonomy/estimation/so3.h"
+
+namespace lander::estimation {
+namespace {
+
+constexpr double kGravity = 9.81;  // m/s^2
+const Eigen::Vector3d kGravity_W(0.0, 0.0, -kGravity);
+
+// offsets of the error-state blocks
+constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15;
+
+}  // namespace
+
+Eskf::Eskf(const EskfOptions& options) : options_(options) {
+  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+}
+
+void Eskf::Initialize(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
+                      const Eigen::Quaterniond& q_W_B) {
+  t_ = t;
+  p_W_ = p_W;
+  v_W_ = v_W;
+  q_W_B_ = q_W_B.normalized();
+  b_a_.setZero();
+  b_g_.setZero();
+  b_baro_ = 0.0;
+  const auto& o = options_;
+  Vector sigma;
+  sigma << Eigen::Vector3d::Constant(o.initial_position_sigma),
+      Eigen::Vector3d::Constant(o.initial_velocity_sigma), o.initial_tilt_sigma,
+      o.initial_tilt_sigma, o.initial_yaw_sigma,
+      Eigen::Vector3d::Constant(o.initial_accel_bias_sigma),
+      Eigen::Vector3d::Constant(o.initial_gyro_bias_sigma), o.initial_baro_bias_sigma;
+  P_ = sigma.cwiseAbs2().asDiagonal();
+  initialized_ = true;
+  imu_gap_ = false;
+}
+
+void Eskf::InitializeAtRest(double t, const Eigen::Vector3d& p_W,
+                            const Eigen::Vector3d& mean_specific_force_B, double yaw) {
+  // at rest the specific force is +g along the world's up, seen in B
+  const Eigen::Vector3d up_B = mean_specific_force_B.normalized();
+  const Eigen::Quaterniond q_B_tilt =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), up_B);
+  // q_W_B = Rz(yaw) * (tilt that maps W's up onto up_B, inverted)
+  const Eigen::Quaterniond q_W_B =
+      Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ())) * q_B_tilt.inverse();
+  Initialize(t, p_W, Eigen::Vector3d::Zero(), q_W_B);
+}
+
+void Eskf::Propagate(const msgs::ImuSample& imu) {
+  if (!initialized_) return;
+  const double dt = imu.t - t_;
+  if (dt <= 0.0) return;
+  if (dt > options_.max_imu_gap) {
+    // no basis to integrate across a gap: keep the state, flag it until a position fix
+    imu_gap_ = true;
+    t_ = imu.t;
+    return;
+  }
+  const Eigen::Vector3d f_B = imu.specific_force_B - b_a_;
+  const Eigen::Vector3d omega_B = imu.angular_rate_B - b_g_;
+  const Eigen::Matrix3d R = q_W_B_.toRotationMatrix();
+  const Eigen::Vector3d a_W = R * f_B + kGravity_W;
+
+  // nominal state (Sola 2017, eq. 260)
+  p_W_ += v_W_ * dt + 0.5 * a_W * dt * dt;
+  v_W_ += a_W * dt;
+  const Eigen::Quaterniond dq = ExpQuat(omega_B * dt);
+  q_W_B_ = (q_W_B_ * dq).normalized();
+  omega_B_ = omega_B;
+
+  // error-state transition (eq. 269) and process noise (eq. 262-268)
+  Matrix F = Matrix::Identity();
+  F.block<3, 3>(kP, kV) = Eigen::Matrix3d::Identity() * dt;
+  F.block<3, 3>(kV, kTheta) = -R * Skew(f_B) * dt;
+  F.block<3, 3>(kV, kBa) = -R * dt;
+  F.block<3, 3>(kTheta, kTheta) = dq.toRotationMatrix().transpose();
+  F.block<3, 3>(kTheta, kBg) = -Eigen::Matrix3d::Identity() * dt;
+
+  const auto& o = options_;
+  Vector q;
+  q << Eigen::Vector3d::Zero(),
+      Eigen::Vector3d::Constant(o.accel_noise_density * o.accel_noise_density * dt),
+      Eigen::Vector3d::Constant(o.gyro_noise_density * o.gyro_noise_density * dt),
+      Eigen::Vector3d::Constant(o.accel_bias_random_walk * o.accel_bias_random_walk * dt),
+      Eigen::Vector3d::Constant(o.gyro_bias_random_walk * o.gyro_bias_random_walk * dt),
+      o.baro_drift_random_walk * o.baro_drift_random_walk * dt;
+  P_ = F * P_ * F.transpose();
+  P_.diagonal() += q;
+  t_ = imu.t;
+}
+
+template <int M>
+UpdateStatus Eskf::Correct(const Eigen::Matrix<double, M, 1>& residual,
+                           const Eigen::Matrix<double, M, kN>& H,
+                           const Eigen::Matrix<double, M, M>& R, UpdateCounts& counts) {
+  const Eigen::Matrix<double, kN, M> PHt = P_ * H.transpose();
+  const Eigen::Matrix<double, M, M> S = H * PHt + R;
+  const Eigen::LDLT<Eigen::Matrix<double, M, M>> S_ldlt(S);
+  const double mahalanobis2 = residual.dot(S_ldlt.solve(residual));
+  if (!std::isfinite(mahalanobis2) ||
+      mahalanobis2 > ChiSquareQuantile(options_.gate_probability, M)) {
+    ++counts.rejected;
+    return UpdateStatus::kRejected;
+  }
+  const Eigen::Matrix<double, kN, M> K = S_ldlt.solve(PHt.transpose()).transpose();
+  // joseph form keeps P symmetric positive definite under rounding
+  const Matrix I_KH = Matrix::Identity() - K * H;
+  P_ = I_KH * P_ * I_KH.transpose() + K * R * K.transpose();
+  Inject(K * residual);
+  ++counts.fused;
+  return UpdateStatus::kFused;
+}
+
+void Eskf::Inject(const Vector& dx) {
+  p_W_ += dx.segment<3>(kP);
+  v_W_ += dx.segment<3>(kV);
+  const Eigen::Vector3d dtheta = dx.segment<3>(kTheta);
+  q_W_B_ = (q_W_B_ * ExpQuat(dtheta)).normalized();
+  b_a_ += dx.segment<3>(kBa);
+  b_g_ += dx.segment<3>(kBg);
+  b_baro_ += dx(kBaro);
+  // reset of the attitude error's covariance to the new nominal attitude (eq. 287)
+  Matrix G = Matrix::Identity();
+  G.block<3, 3>(kTheta, kTheta) -= 0.5 * Skew(dtheta);
+  P_ = G * P_ * G.transpose();
+}
+
+UpdateStatus Eskf::UpdateGps(const msgs::GpsFix& fix) {
+  if (!initialized_) return UpdateStatus::kNotReady;
+  if (!fix.valid) return UpdateStatus::kInvalid;
+  Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
+  H.block<3, 3>(0, kP).setIdentity();
+  const Eigen::Vector3d sigma(fix.sigma_horizontal, fix.sigma_horizontal, fix.sigma_vertical);
+  const Eigen::Matrix3d R = sigma.cwiseAbs2().asDiagonal();
+  const UpdateStatus status = Correct<3>(fix.p_W - p_W_, H, R, gps_);
+  if (status == UpdateStatus::kFused) imu_gap_ = false;
+  return status;
+}
+
+UpdateStatus Eskf::UpdateBaro(const msgs::BaroSample& baro) {
+  if (!initialized_) return UpdateStatus::kNotReady;
+  // the barometer reads altitude plus its drift
+  Eigen::Matrix<double, 1, kN> H = Eigen::Matrix<double, 1, kN>::Zero();
+  H(0, kP + 2) = 1.0;
+  H(0, kBaro) = 1.0;
+  Eigen::Matrix<double, 1, 1> residual, R;
+  residual << baro.altitude - (p_W_.z() + b_baro_);
+  R << options_.baro_noise_sigma * options_.baro_noise_sigma;
+  return Correct<1>(residual, H, R, baro_);
+}
+
+UpdateStatus Eskf::UpdatePose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W_B,
+                              const Eigen::Matrix<double, 6, 6>& covariance) {
+  if (!initialized_) return UpdateStatus::kNotReady;
+  Eigen::Matrix<double, 6, kN> H = Eigen::Matrix<double, 6, kN>::Zero();
+  H.block<3, 3>(0, kP).setIdentity();
+  H.block<3, 3>(3, kTheta).setIdentity();  // first order in the local attitude error
+  Eigen::Matrix<double, 6, 1> residual;
+  residual << p_W - p_W_, LogQuat(q_W_B_.inverse() * q_W_B);
+  const UpdateStatus status = Correct<6>(residual, H, covariance, pose_);
+  if (status == UpdateStatus::kFused) imu_gap_ = false;
+  return status;
+}
+
+UpdateStatus Eskf::UpdateBodyVelocity(const Eigen::Vector3d& v_B,
+                                      const Eigen::Matrix3d& covariance) {
+  if (!initialized_) return UpdateStatus::kNotReady;
+  // h = R^T v; with R_true = R Exp(dtheta): h ~ R^T v + [R^T v]x dtheta
+  const Eigen::Matrix3d Rt = q_W_B_.toRotationMatrix().transpose();
+  const Eigen::Vector3d predicted = Rt * v_W_;
+  Eigen::Matrix<double, 3, kN> H = Eigen::Matrix<double, 3, kN>::Zero();
+  H.block<3, 3>(0, kV) = Rt;
+  H.block<3, 3>(0, kTheta) = Skew(predicted);
+  return Correct<3>(v_B - predicted, H, covariance, velocity_);
+}
+
+msgs::StateEstimate Eskf::Estimate() const {
+  msgs::StateEstimate e;
+  e.t = t_;
+  e.p_W = p_W_;
+  e.v_W = v_W_;
+  e.q_W_B = q_W_B_;
+  e.omega_B = omega_B_;
+  e.sigma_p_W = P_.diagonal().segment<3>(kP).cwiseSqrt();
+  e.sigma_v_W = P_.diagonal().segment<3>(kV).cwiseSqrt();
+  e.sigma_attitude = P_.diagonal().segment<3>(kTheta).cwiseSqrt();
+  const bool finite =
+      p_W_.allFinite() && v_W_.allFinite() && q_W_B_.coeffs().allFinite() && P_.allFinite();
+  e.healthy =
+      initialized_ && finite && !imu_gap_ && e.sigma_p_W.maxCoeff() <= options_.max_position_sigma;
+  return e;
+}
+
+}  // namespace lander::estimation
