@@ -1,3 +1,8 @@
-#state estimation : error - state EKF(IMU, GPS, baro, visual odometry)
-lander_add_module(
-    estimation SOURCES eskf.cc eskf_options.cc DEPS lander::core lander::msgs Eigen3::Eigen)
+# state estimation: error-state EKF (IMU, GPS, baro, visual odometry) and stereo visual odometry
+lander_add_module(estimation
+  SOURCES
+    eskf.cc
+    eskf_options.cc
+    stereo_vo.cc
+  DEPS lander::core lander::msgs Eigen3::Eigen opencv_core opencv_imgproc opencv_features2d
+       opencv_calib3d)

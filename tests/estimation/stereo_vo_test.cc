@@ -1,0 +1,160 @@
+#include "autonomy/estimation/stereo_vo.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/random_stream.h"
+
+namespace lander::estimation {
+namespace {
+
+// a textured ground plane z = 0 seen by an ideal rectified stereo pair: each pixel's ray is
+// intersected with the plane and the texture sampled there (bilinear), so the images are exact
+// perspective views of a known scene
+class TexturedGround {
+ public:
+  explicit TexturedGround(bool textured) {
+    constexpr int kSize = 2400;  // texels over 48 m: 2 cm each
+    texture_ = cv::Mat(kSize, kSize, CV_8UC1, cv::Scalar(128));
+    if (textured) {
+      sim::RandomStream random(42, "texture");
+      cv::Mat noise(kSize, kSize, CV_32F);
+      for (int r = 0; r < kSize; ++r) {
+        for (int c = 0; c < kSize; ++c)
+          noise.at<float>(r, c) = static_cast<float>(random.Gaussian());
+      }
+      // blobs of a few texels to a few decimetres, like gravel and rubble seen from 10 m
+      cv::Mat fine, coarse;
+      cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
+      cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
+      cv::Mat mixed = fine / 0.19 + coarse / 0.05;
+      cv::normalize(mixed, mixed, 0, 255, cv::NORM_MINMAX);
+      mixed.convertTo(texture_, CV_8UC1);
+    }
+  }
+
+  cv::Mat View(const msgs::CameraIntrinsics& K, const Eigen::Isometry3d& T_W_C) const {
+    cv::Mat map_x(K.height, K.width, CV_32F), map_y(K.height, K.width, CV_32F);
+    for (int v = 0; v < K.height; ++v) {
+      for (int u = 0; u < K.width; ++u) {
+        const Eigen::Vector3d ray_W =
+            T_W_C.linear() * Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
+        const double t = -T_W_C.translation().z() / ray_W.z();
+        const Eigen::Vector3d p = T_W_C.translation() + t * ray_W;
+        map_x.at<float>(v, u) = static_cast<float>((p.x() + 24.0) / 0.02);
+        map_y.at<float>(v, u) = static_cast<float>((p.y() + 24.0) / 0.02);
+      }
+    }
+    cv::Mat image;
+    cv::remap(texture_, image, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT);
+    return image;
+  }
+
+ private:
+  cv::Mat texture_;
+};
+
+msgs::CameraIntrinsics Intrinsics() {
+  msgs::CameraIntrinsics K;
+  K.width = 640;
+  K.height = 480;
+  K.fx = K.fy = 240.0 / std::tan(30.0 * M_PI / 180.0);  // 60 degree vertical field of view
+  K.cx = 319.5;
+  K.cy = 239.5;
+  return K;
+}
+
+// a downward camera (image top towards +x) at p_W
+Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = -Eigen::Vector3d::UnitY();
+  T.linear().col(1) = -Eigen::Vector3d::UnitX();
+  T.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  T.translation() = p_W;
+  return T;
+}
+
+msgs::StereoFrame Frame(const TexturedGround& ground, const Eigen::Isometry3d& T_W_C,
+                        double baseline) {
+  msgs::StereoFrame frame;
+  frame.intrinsics = Intrinsics();
+  frame.baseline = baseline;
+  Eigen::Isometry3d T_C_Cright = Eigen::Isometry3d::Identity();
+  T_C_Cright.translation() = Eigen::Vector3d(baseline, 0, 0);
+  frame.left = ground.View(frame.intrinsics, T_W_C);
+  frame.right = ground.View(frame.intrinsics, T_W_C * T_C_Cright);
+  return frame;
+}
+
+TEST(StereoVo, OptionsValidation) {
+  EXPECT_EQ(StereoVoOptions{}.Validate(), "");
+  StereoVoOptions o;
+  o.min_inliers = 2;
+  EXPECT_NE(o.Validate().find("min_inliers"), std::string::npos);
+  o = StereoVoOptions{};
+  o.ratio = 0.0;
+  EXPECT_NE(o.Validate().find("ratio"), std::string::npos);
+}
+
+// a 10 m flight at 10 m altitude (twice the paper's 0.5 m/s survey speed at 20 Hz): chaining the
+// keyframe-relative poses must reproduce the travelled distance within 2%
+TEST(StereoVo, RelativeTranslationErrorOverTexturedGroundIsBelowTwoPercent) {
+  const TexturedGround ground(true);
+  StereoVo vo{StereoVoOptions{}};
+  const double step = 0.05;  // m per frame: 1 m/s at 20 Hz
+  const int frames = 200;
+  Eigen::Isometry3d T_W_Ckf = DownwardCamera({0, 0, 10});  // world pose of the current keyframe
+  Eigen::Isometry3d T_W_C_estimate = T_W_Ckf;
+  int tracked = 0;
+  for (int k = 0; k <= frames; ++k) {
+    const Eigen::Isometry3d T_W_C = DownwardCamera({k * step, 0.3 * std::sin(0.04 * k), 10.0});
+    const VoResult r = vo.Track(Frame(ground, T_W_C, 0.12));
+    ASSERT_NE(r.status, VoStatus::kFailed) << k << ": " << r.message;
+    if (r.status == VoStatus::kTracking) {
+      ++tracked;
+      T_W_C_estimate = T_W_Ckf * r.T_Ckf_C;
+      if (r.became_keyframe >= 0) T_W_Ckf = T_W_C_estimate;
+    }
+  }
+  const Eigen::Isometry3d T_W_C_true =
+      DownwardCamera({frames * step, 0.3 * std::sin(0.04 * frames), 10.0});
+  const double distance = frames * step;
+  const double error = (T_W_C_estimate.translation() - T_W_C_true.translation()).norm();
+  std::printf("  measured: %d frames tracked, end-point error %.3f m over %.1f m (%.2f%%)\n",
+              tracked, error, distance, 100.0 * error / distance);
+  EXPECT_EQ(tracked, frames);
+  EXPECT_LT(error, 0.02 * distance);
+}
+
+TEST(StereoVo, TexturelessGroundIsAFailureNotAWrongPose) {
+  const TexturedGround ground(false);
+  StereoVo vo{StereoVoOptions{}};
+  for (int k = 0; k < 5; ++k) {
+    const VoResult r = vo.Track(Frame(ground, DownwardCamera({0.025 * k, 0, 10}), 0.12));
+    EXPECT_EQ(r.status, VoStatus::kFailed) << r.message;
+  }
+}
+
+TEST(StereoVo, RecoversWithANewKeyframeAfterLosingTexture) {
+  const TexturedGround textured(true), blank(false);
+  StereoVo vo{StereoVoOptions{}};
+  EXPECT_EQ(vo.Track(Frame(textured, DownwardCamera({0, 0, 10}), 0.12)).status,
+            VoStatus::kNewKeyframe);
+  EXPECT_EQ(vo.Track(Frame(blank, DownwardCamera({0.025, 0, 10}), 0.12)).status, VoStatus::kFailed);
+  EXPECT_EQ(vo.Track(Frame(textured, DownwardCamera({0.05, 0, 10}), 0.12)).status,
+            VoStatus::kNewKeyframe);
+  // then it tracks again from the new keyframe at x = 0.05 m
+  VoResult r;
+  for (int k = 3; k <= 12; ++k)
+    r = vo.Track(Frame(textured, DownwardCamera({0.025 * k, 0, 10}), 0.12));
+  ASSERT_EQ(r.status, VoStatus::kTracking) << r.message;
+  // 0.25 m along +x_W, which is -y of the downward camera (its image top points along +x_W)
+  EXPECT_NEAR(r.T_Ckf_C.translation().y(), -0.25, 0.02);
+  EXPECT_NEAR(r.T_Ckf_C.translation().x(), 0.0, 0.02);
+  EXPECT_NEAR(r.T_Ckf_C.translation().z(), 0.0, 0.02);
+}
+
+}  // namespace
+}  // namespace lander::estimation
