@@ -14,7 +14,7 @@ constexpr double kGravity = 9.81;  // m/s^2
 const Eigen::Vector3d kGravity_W(0.0, 0.0, -kGravity);
 
 // offsets of the error-state blocks
-constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15;
+constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15, kPkf = 16, kThetaKf = 19;
 
 }  // namespace
 
@@ -31,14 +31,16 @@ void Eskf::Initialize(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3
   b_a_.setZero();
   b_g_.setZero();
   b_baro_ = 0.0;
+  has_clone_ = false;
   const auto& o = options_;
-  Vector sigma;
+  Eigen::Matrix<double, 16, 1> sigma;
   sigma << Eigen::Vector3d::Constant(o.initial_position_sigma),
       Eigen::Vector3d::Constant(o.initial_velocity_sigma), o.initial_tilt_sigma,
       o.initial_tilt_sigma, o.initial_yaw_sigma,
       Eigen::Vector3d::Constant(o.initial_accel_bias_sigma),
       Eigen::Vector3d::Constant(o.initial_gyro_bias_sigma), o.initial_baro_bias_sigma;
-  P_ = sigma.cwiseAbs2().asDiagonal();
+  P_.setZero();
+  P_.topLeftCorner<16, 16>() = sigma.cwiseAbs2().asDiagonal();
   initialized_ = true;
   imu_gap_ = false;
 }
@@ -86,8 +88,8 @@ void Eskf::Propagate(const msgs::ImuSample& imu) {
   F.block<3, 3>(kTheta, kBg) = -Eigen::Matrix3d::Identity() * dt;
 
   const auto& o = options_;
-  Vector q;
-  q << Eigen::Vector3d::Zero(),
+  Vector q = Vector::Zero();  // the clone is a fixed past pose: no process noise
+  q.head<16>() << Eigen::Vector3d::Zero(),
       Eigen::Vector3d::Constant(o.accel_noise_density * o.accel_noise_density * dt),
       Eigen::Vector3d::Constant(o.gyro_noise_density * o.gyro_noise_density * dt),
       Eigen::Vector3d::Constant(o.accel_bias_random_walk * o.accel_bias_random_walk * dt),
@@ -128,9 +130,15 @@ void Eskf::Inject(const Vector& dx) {
   b_a_ += dx.segment<3>(kBa);
   b_g_ += dx.segment<3>(kBg);
   b_baro_ += dx(kBaro);
-  // reset of the attitude error's covariance to the new nominal attitude (eq. 287)
+  const Eigen::Vector3d dtheta_kf = dx.segment<3>(kThetaKf);
+  if (has_clone_) {
+    p_kf_W_ += dx.segment<3>(kPkf);
+    q_W_Bkf_ = (q_W_Bkf_ * ExpQuat(dtheta_kf)).normalized();
+  }
+  // reset of the attitude errors' covariance to the new nominal attitudes (eq. 287)
   Matrix G = Matrix::Identity();
   G.block<3, 3>(kTheta, kTheta) -= 0.5 * Skew(dtheta);
+  G.block<3, 3>(kThetaKf, kThetaKf) -= 0.5 * Skew(dtheta_kf);
   P_ = G * P_ * G.transpose();
 }
 
@@ -158,17 +166,39 @@ UpdateStatus Eskf::UpdateBaro(const msgs::BaroSample& baro) {
   return Correct<1>(residual, H, R, baro_);
 }
 
-UpdateStatus Eskf::UpdatePose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W_B,
-                              const Eigen::Matrix<double, 6, 6>& covariance) {
-  if (!initialized_) return UpdateStatus::kNotReady;
-  Eigen::Matrix<double, 6, kN> H = Eigen::Matrix<double, 6, kN>::Zero();
-  H.block<3, 3>(0, kP).setIdentity();
-  H.block<3, 3>(3, kTheta).setIdentity();  // first order in the local attitude error
+void Eskf::CloneKeyframePose() {
+  if (!initialized_) return;
+  p_kf_W_ = p_W_;
+  q_W_Bkf_ = q_W_B_;
+  // the clone equals the present pose, so it shares its covariance and correlations: P = J P J^T
+  // with J copying the pose rows into the clone rows
+  Matrix J = Matrix::Identity();
+  J.block<3, 3>(kPkf, kPkf).setZero();
+  J.block<3, 3>(kThetaKf, kThetaKf).setZero();
+  J.block<3, 3>(kPkf, kP).setIdentity();
+  J.block<3, 3>(kThetaKf, kTheta).setIdentity();
+  P_ = J * P_ * J.transpose();
+  has_clone_ = true;
+}
+
+UpdateStatus Eskf::UpdateRelativePose(const Eigen::Isometry3d& T_Bkf_B,
+                                      const Eigen::Matrix<double, 6, 6>& covariance) {
+  if (!initialized_ || !has_clone_) return UpdateStatus::kNotReady;
+  // predicted relative pose: p_rel = R_kf^T (p - p_kf), R_rel = R_kf^T R
+  const Eigen::Matrix3d R_kf_t = q_W_Bkf_.toRotationMatrix().transpose();
+  const Eigen::Vector3d p_rel = R_kf_t * (p_W_ - p_kf_W_);
+  const Eigen::Quaterniond q_rel = q_W_Bkf_.inverse() * q_W_B_;
   Eigen::Matrix<double, 6, 1> residual;
-  residual << p_W - p_W_, LogQuat(q_W_B_.inverse() * q_W_B);
-  const UpdateStatus status = Correct<6>(residual, H, covariance, pose_);
-  if (status == UpdateStatus::kFused) imu_gap_ = false;
-  return status;
+  residual << T_Bkf_B.translation() - p_rel,
+      LogQuat(q_rel.inverse() * Eigen::Quaterniond(T_Bkf_B.linear()));
+  // first order in the errors of the present pose and of the clone
+  Eigen::Matrix<double, 6, kN> H = Eigen::Matrix<double, 6, kN>::Zero();
+  H.block<3, 3>(0, kP) = R_kf_t;
+  H.block<3, 3>(0, kPkf) = -R_kf_t;
+  H.block<3, 3>(0, kThetaKf) = Skew(p_rel);
+  H.block<3, 3>(3, kTheta).setIdentity();
+  H.block<3, 3>(3, kThetaKf) = -q_rel.toRotationMatrix().transpose();
+  return Correct<6>(residual, H, covariance, pose_);
 }
 
 UpdateStatus Eskf::UpdateBodyVelocity(const Eigen::Vector3d& v_B,

@@ -30,11 +30,13 @@ struct UpdateCounts {
 // barometer's drift. the IMU drives the prediction; GPS position, barometric altitude,
 // visual-odometry pose and body velocity correct it, each behind a Mahalanobis gate.
 //
-// error state (16): [dp_W, dv_W, dtheta_B, db_a, db_g, db_baro]; attitude errors are local:
-// q_true = q * Exp(dtheta).
+// error state (22): [dp_W, dv_W, dtheta_B, db_a, db_g, db_baro, dp_kf_W, dtheta_kf] where the
+// last six are a stochastic clone of the pose at the last visual-odometry keyframe (Roumeliotis
+// and Burdick 2002), so a pose relative to the keyframe is fused with its true correlations;
+// attitude errors are local: q_true = q * Exp(dtheta).
 class Eskf {
  public:
-  static constexpr int kN = 16;
+  static constexpr int kN = 22;
   using Vector = Eigen::Matrix<double, kN, 1>;
   using Matrix = Eigen::Matrix<double, kN, kN>;
 
@@ -54,9 +56,13 @@ class Eskf {
 
   UpdateStatus UpdateGps(const msgs::GpsFix& fix);
   UpdateStatus UpdateBaro(const msgs::BaroSample& baro);
-  // a pose of B in W with its 6x6 covariance over [dp_W, dtheta_B]
-  UpdateStatus UpdatePose(const Eigen::Vector3d& p_W, const Eigen::Quaterniond& q_W_B,
-                          const Eigen::Matrix<double, 6, 6>& covariance);
+  // copies the present pose into the keyframe clone, with all its correlations
+  void CloneKeyframePose();
+  bool has_keyframe() const { return has_clone_; }
+  // the pose of B relative to B at the keyframe clone, p_Bkf = T_Bkf_B p_B, with its 6x6
+  // covariance over [translation in Bkf, rotation vector in B]
+  UpdateStatus UpdateRelativePose(const Eigen::Isometry3d& T_Bkf_B,
+                                  const Eigen::Matrix<double, 6, 6>& covariance);
   // the velocity of B in W expressed in B, with its 3x3 covariance (m/s)^2
   UpdateStatus UpdateBodyVelocity(const Eigen::Vector3d& v_B, const Eigen::Matrix3d& covariance);
 
@@ -90,6 +96,9 @@ class Eskf {
   Eigen::Vector3d b_a_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d b_g_ = Eigen::Vector3d::Zero();
   double b_baro_ = 0.0;
+  bool has_clone_ = false;
+  Eigen::Vector3d p_kf_W_ = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_W_Bkf_ = Eigen::Quaterniond::Identity();
   Eigen::Vector3d omega_B_ = Eigen::Vector3d::Zero();  // last bias-corrected rate
   Matrix P_ = Matrix::Zero();
 

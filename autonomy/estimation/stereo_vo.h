@@ -13,8 +13,8 @@ namespace lander::estimation {
 // stereo visual odometry against a keyframe, standing in for ORB-SLAM2's tracking thread:
 // ORB features, 3D points from the rectified pair, matching to the keyframe, PnP with RANSAC.
 struct StereoVoOptions {
-  int max_features = 1000;          // ORB keypoints per image
-  int fast_threshold = 12;          // ORB's FAST corner threshold
+  int max_features = 1000;  // ORB keypoints per image
+  int fast_threshold = 12;  // ORB's FAST corner threshold
   // ORB pyramid levels (scale 1.2 each); a downward camera at survey height sees little scale
   // change between frames, so a short pyramid is enough and much faster than ORB's 8
   int pyramid_levels = 4;

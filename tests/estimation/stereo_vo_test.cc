@@ -3,68 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 
-#include "sim/random_stream.h"
+#include "tests/estimation/textured_ground.h"
 
 namespace lander::estimation {
 namespace {
 
-// a textured ground plane z = 0 seen by an ideal rectified stereo pair: each pixel's ray is
-// intersected with the plane and the texture sampled there (bilinear), so the images are exact
-// perspective views of a known scene
-class TexturedGround {
- public:
-  explicit TexturedGround(bool textured) {
-    constexpr int kSize = 2400;  // texels over 48 m: 2 cm each
-    texture_ = cv::Mat(kSize, kSize, CV_8UC1, cv::Scalar(128));
-    if (textured) {
-      sim::RandomStream random(42, "texture");
-      cv::Mat noise(kSize, kSize, CV_32F);
-      for (int r = 0; r < kSize; ++r) {
-        for (int c = 0; c < kSize; ++c)
-          noise.at<float>(r, c) = static_cast<float>(random.Gaussian());
-      }
-      // blobs of a few texels to a few decimetres, like gravel and rubble seen from 10 m
-      cv::Mat fine, coarse;
-      cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
-      cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
-      cv::Mat mixed = fine / 0.19 + coarse / 0.05;
-      cv::normalize(mixed, mixed, 0, 255, cv::NORM_MINMAX);
-      mixed.convertTo(texture_, CV_8UC1);
-    }
-  }
+using testing::TexturedGround;
 
-  cv::Mat View(const msgs::CameraIntrinsics& K, const Eigen::Isometry3d& T_W_C) const {
-    cv::Mat map_x(K.height, K.width, CV_32F), map_y(K.height, K.width, CV_32F);
-    for (int v = 0; v < K.height; ++v) {
-      for (int u = 0; u < K.width; ++u) {
-        const Eigen::Vector3d ray_W =
-            T_W_C.linear() * Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
-        const double t = -T_W_C.translation().z() / ray_W.z();
-        const Eigen::Vector3d p = T_W_C.translation() + t * ray_W;
-        map_x.at<float>(v, u) = static_cast<float>((p.x() + 24.0) / 0.02);
-        map_y.at<float>(v, u) = static_cast<float>((p.y() + 24.0) / 0.02);
-      }
-    }
-    cv::Mat image;
-    cv::remap(texture_, image, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_REFLECT);
-    return image;
-  }
-
- private:
-  cv::Mat texture_;
-};
-
-msgs::CameraIntrinsics Intrinsics() {
-  msgs::CameraIntrinsics K;
-  K.width = 640;
-  K.height = 480;
-  K.fx = K.fy = 240.0 / std::tan(30.0 * M_PI / 180.0);  // 60 degree vertical field of view
-  K.cx = 319.5;
-  K.cy = 239.5;
-  return K;
-}
 
 // a downward camera (image top towards +x) at p_W
 Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
@@ -78,14 +24,7 @@ Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
 
 msgs::StereoFrame Frame(const TexturedGround& ground, const Eigen::Isometry3d& T_W_C,
                         double baseline) {
-  msgs::StereoFrame frame;
-  frame.intrinsics = Intrinsics();
-  frame.baseline = baseline;
-  Eigen::Isometry3d T_C_Cright = Eigen::Isometry3d::Identity();
-  T_C_Cright.translation() = Eigen::Vector3d(baseline, 0, 0);
-  frame.left = ground.View(frame.intrinsics, T_W_C);
-  frame.right = ground.View(frame.intrinsics, T_W_C * T_C_Cright);
-  return frame;
+  return ground.Frame(0.0, T_W_C, Eigen::Isometry3d::Identity(), baseline);
 }
 
 TEST(StereoVo, OptionsValidation) {
