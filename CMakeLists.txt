@@ -33,5 +33,7 @@ enable_testing()
 include(GoogleTest)
 
 add_subdirectory(autonomy)
+add_subdirectory(worlds)
+add_subdirectory(render)
 add_subdirectory(sim)
 add_subdirectory(tests)

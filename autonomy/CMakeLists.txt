@@ -1,4 +1,7 @@
 add_subdirectory(core)
 add_subdirectory(msgs)
+add_subdirectory(perception)
+add_subdirectory(control)
 add_subdirectory(estimation)
 add_subdirectory(mapping)
+add_subdirectory(planning)

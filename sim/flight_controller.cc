@@ -7,33 +7,12 @@
 #include "autonomy/core/validation.h"
 
 namespace lander::sim {
-namespace {
-
-std::string CheckPositive(const char* field, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) {
-    if (!IsPositive(v[i])) {
-      return FieldError(std::string(field) + "[" + std::to_string(i) + "]", v[i], "must be > 0");
-    }
-  }
-  return "";
-}
-
-std::string CheckNonNegative(const char* field, const Eigen::Vector3d& v) {
-  for (int i = 0; i < 3; ++i) {
-    if (!IsNonNegative(v[i])) {
-      return FieldError(std::string(field) + "[" + std::to_string(i) + "]", v[i], "must be >= 0");
-    }
-  }
-  return "";
-}
-
-}  // namespace
-
 std::string FlightControllerOptions::Validate() const {
   for (const std::string& error :
-       {CheckPositive("attitude_gain", attitude_gain), CheckPositive("rate_gain", rate_gain),
-        CheckNonNegative("rate_integral_gain", rate_integral_gain),
-        CheckPositive("max_rate", max_rate)}) {
+       {CheckEach("attitude_gain", attitude_gain, IsPositive, "must be > 0"),
+        CheckEach("rate_gain", rate_gain, IsPositive, "must be > 0"),
+        CheckEach("rate_integral_gain", rate_integral_gain, IsNonNegative, "must be >= 0"),
+        CheckEach("max_rate", max_rate, IsPositive, "must be > 0")}) {
     if (!error.empty()) return error;
   }
   if (!IsNonNegative(rate_integral_limit)) {

@@ -6,9 +6,9 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "autonomy/core/validation.h"
 #include "sim/demo_pilot.h"
 #include "sim/simulator.h"
-#include "autonomy/core/validation.h"
 
 namespace lander::sim {
 namespace {

@@ -5,14 +5,6 @@
 #include "autonomy/core/validation.h"
 
 namespace lander::sim {
-namespace {
-
-std::string Prefixed(const char* prefix, const std::string& error) {
-  return error.empty() ? error : std::string(prefix) + "." + error;
-}
-
-}  // namespace
-
 std::string SimOptions::Validate() const {
   if (!IsPositive(physics_rate)) return FieldError("physics_rate", physics_rate, "must be > 0");
   if (!IsPositive(setpoint_rate) || setpoint_rate > 100.0) {
@@ -32,7 +24,7 @@ std::string SimOptions::Validate() const {
       {"link", link.Validate()},
       {"wind", wind.Validate()}};
   for (const auto& [prefix, error] : parts) {
-    if (!error.empty()) return Prefixed(prefix, error);
+    if (!error.empty()) return Nested(prefix, error);
   }
   // a sensor faster than physics would silently fire at the physics rate instead
   const std::pair<const char*, double> rates[] = {

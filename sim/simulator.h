@@ -73,6 +73,9 @@ class Simulator {
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
+  // for the renderer: mjv_updateScene needs mutable data (it uses mujoco's scratch stack).
+  // after Step(), positions in it are those of truth().t, the time sensors were sampled at
+  mjData* mutable_data() { return data_.get(); }
 
  private:
   void ReadTruth();

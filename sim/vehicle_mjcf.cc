@@ -55,7 +55,10 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
   std::ostringstream x;
   x << "<mujoco model=\"lander\">\n"
     << "  <compiler angle=\"radian\"/>\n"
-    << "  <option timestep=\"" << Num(timestep) << "\" gravity=\"0 0 " << Num(-kGravity) << "\"/>\n"
+    << "  <option timestep=\"" << Num(timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
+    << "\"/>\n"
+    // mujoco 2.2's default contact buffer (100) overflows when the vehicle lies on rubble
+    << "  <size nconmax=\"2000\" njmax=\"8000\"/>\n"
     << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
     << "  <visual>\n"
     << "    <global offwidth=\"" << camera.width << "\" offheight=\"" << camera.height << "\"/>\n"

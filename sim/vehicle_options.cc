@@ -7,11 +7,8 @@ namespace lander::sim {
 std::string VehicleOptions::Validate() const {
   if (!IsPositive(mass)) return FieldError("mass", mass, "must be > 0");
   if (!IsPositive(arm_length)) return FieldError("arm_length", arm_length, "must be > 0");
-  for (int i = 0; i < 3; ++i) {
-    if (!IsPositive(inertia[i])) {
-      return FieldError("inertia[" + std::to_string(i) + "]", inertia[i], "must be > 0");
-    }
-  }
+  if (std::string e = CheckEach("inertia", inertia, IsPositive, "must be > 0"); !e.empty())
+    return e;
   // principal moments of a rigid body obey the triangle inequality
   if (inertia[0] + inertia[1] < inertia[2] || inertia[1] + inertia[2] < inertia[0] ||
       inertia[0] + inertia[2] < inertia[1]) {

@@ -8,8 +8,8 @@ namespace lander::estimation {
 namespace {}  // namespace
 
 std::string StateEstimatorOptions::Validate() const {
-  if (std::string e = eskf.Validate(); !e.empty()) return "eskf." + e;
-  if (std::string e = vo.Validate(); !e.empty()) return "vo." + e;
+  if (std::string e = Nested("eskf", eskf.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("vo", vo.Validate()); !e.empty()) return e;
   if (!std::isfinite(initial_yaw)) return FieldError("initial_yaw", initial_yaw, "must be finite");
   if (!IsPositive(alignment_time))
     return FieldError("alignment_time", alignment_time, "must be > 0");

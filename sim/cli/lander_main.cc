@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "sim/cli/detect_command.h"
 #include "sim/cli/fly_command.h"
 #include "sim/mujoco_model.h"
 
@@ -13,6 +14,7 @@ int main(int argc, char** argv) {
   namespace cli = lander::sim::cli;
   const cli::Command commands[] = {
       cli::AddFlyCommand(app),
+      cli::AddDetectCommand(app),
   };
 
   try {

@@ -1,0 +1,39 @@
+#pragma once
+
+#include <opencv2/core/mat.hpp>
+#include <string_view>
+#include <vector>
+
+#include "autonomy/perception/cell_table.h"
+#include "autonomy/perception/detector.h"
+#include "autonomy/perception/paper_detector_options.h"
+#include "autonomy/perception/steepness.h"
+
+namespace lander::perception {
+
+// the paper's landing-site detector (section III-B) on one depth frame: the costmaps J_DE, J_FL,
+// J_N, J_EC, the decision map J (eq. 6), and the dense candidates after the footprint filter.
+// timing stages, in the order of the paper's Table I: depth_accuracy, flatness, steepness
+// (includes the back-projection to the world frame; it runs before flatness, which uses the
+// slopes), energy, final_map, dense_detection.
+// the work buffers live in the detector and are reused by the next frame of the same size.
+class PaperDetector final : public Detector {
+ public:
+  // throws std::invalid_argument when options.Validate() fails
+  explicit PaperDetector(const PaperDetectorOptions& options = {});
+
+  std::string_view Name() const override { return "paper"; }
+  FrameResult Detect(const FrameInput& input) override;
+  const PaperDetectorOptions& options() const { return options_; }
+
+ private:
+  PaperDetectorOptions options_;
+  // work buffers, one per intermediate map
+  cv::Mat depth_, valid_, j_de_;
+  cv::Mat quantised_, edges_, free_space_, j_fl_;
+  cv::Mat points_, du_, dv_, cos_tilt_, j_n_;
+  cv::Mat j_ec_, decision_, candidates_;
+  CellTable cells_;
+};
+
+}  // namespace lander::perception

@@ -1,0 +1,37 @@
+#include "autonomy/perception/site_pipeline.h"
+
+#include <stdexcept>
+
+namespace lander::perception {
+namespace {
+
+const PerceptionOptions& Checked(const PerceptionOptions& options) {
+  if (const std::string error = options.Validate(); !error.empty())
+    throw std::invalid_argument("PerceptionOptions: " + error);
+  return options;
+}
+
+}  // namespace
+
+SitePipeline::SitePipeline(const PerceptionOptions& options)
+    : detector_(MakeDetector(Checked(options))), site_map_(options.sites) {}
+
+PipelineResult SitePipeline::Process(const FrameInput& input) {
+  PipelineResult result;
+  result.frame = detector_->Detect(input);
+  result.timing = result.frame.timing;
+  result.insert = site_map_.Insert(result.frame.dense, frames_++);
+  result.timing.Add("global_list", result.insert.time,
+                    site_map_.size() * (sizeof(GlobalSite) + 2 * sizeof(size_t)));
+  result.clusters = site_map_.Cluster();
+  result.timing.Add("clustering", result.clusters.time, result.clusters.bytes);
+  return result;
+}
+
+void SitePipeline::Reset() {
+  detector_->Reset();
+  site_map_.Clear();
+  frames_ = 0;
+}
+
+}  // namespace lander::perception

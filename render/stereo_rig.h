@@ -1,0 +1,80 @@
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <string>
+
+#include "autonomy/msgs/stereo_frame.h"
+#include "render/camera_renderer.h"
+#include "render/depth_mode.h"
+#include "render/depth_noise.h"
+#include "render/render_options.h"
+#include "render/render_status.h"
+#include "render/stereo_matcher.h"
+#include "sim/camera_options.h"
+#include "sim/random_stream.h"
+
+namespace lander::render {
+
+// what the rig does with the pair it renders
+struct StereoRigOptions {
+  DepthMode depth_mode = DepthMode::kGroundTruth;
+  double d_min = 0.05;           // m, nearest valid depth (paper)
+  double d_max = 20.0;           // m, farthest valid depth (paper)
+  DepthNoiseOptions noise;       // gt_noise only
+  StereoMatcherOptions matcher;  // stereo only
+  RenderOptions render;          // how the colour views are drawn
+
+  // "" when valid, else the offending field with its path, e.g. "matcher.block_size = 4: ..."
+  std::string Validate() const;
+};
+
+// one frame, or why there is none
+struct StereoRenderResult {
+  RenderResult status;
+  msgs::StereoFrame frame;
+};
+
+// the vehicle's downward stereo pair (cameras and sites sim::mjcf_names::kStereoLeft / Right of
+// a model built by sim::BuildMjcf): renders both views at the pose in mjData and gives depth by
+// the chosen mode. intrinsics, baseline and T_B_C are read from the model once, and checked to
+// be a rectified pair.
+class StereoRig {
+ public:
+  // `camera` is what the model was built with; `seed` is the scenario seed (the noise draws
+  // from the stream "render.depth_noise"). throws std::invalid_argument for invalid options,
+  // std::runtime_error when the model has no such rig or it is not rectified
+  StereoRig(const mjModel* model, const sim::StereoCameraOptions& camera,
+            const StereoRigOptions& options, uint64_t seed);
+
+  // renders the frame at the kinematics in `data` (as of its last mj_forward / mj_step1),
+  // stamped with sim time t (s). data is not changed except mujoco's scratch stack
+  StereoRenderResult Render(mjData* data, double t);
+
+  const msgs::CameraIntrinsics& intrinsics() const { return intrinsics_; }
+  double baseline() const { return baseline_; }
+  const Eigen::Isometry3d& T_B_C() const { return T_B_C_; }
+  const StereoRigOptions& options() const { return options_; }
+  CameraRenderer& renderer() { return renderer_; }
+
+ private:
+  StereoRigOptions options_;
+  CameraRenderer renderer_;
+  int left_camera_;
+  int right_camera_;
+  msgs::CameraIntrinsics intrinsics_;
+  double baseline_ = 0.0;
+  Eigen::Isometry3d T_B_C_ = Eigen::Isometry3d::Identity();
+  StereoMatcher matcher_;
+  sim::RandomStream noise_stream_;
+};
+
+// pinhole intrinsics of a mujoco camera of vertical field of view fovy (deg) drawn into a
+// width x height image. mujoco's frustum spans the image edge to edge (tan(fovy/2) at the top
+// edge, aspect from the viewport), and opencv puts pixel centres at integer coordinates, so
+// f = (H/2) / tan(fovy/2) on both axes and the principal point is ((W-1)/2, (H-1)/2)
+msgs::CameraIntrinsics MujocoIntrinsics(double fovy_deg, int width, int height);
+
+}  // namespace lander::render

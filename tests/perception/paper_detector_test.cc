@@ -1,0 +1,265 @@
+#include "autonomy/perception/paper_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "autonomy/perception/site_pipeline.h"
+#include "tests/perception/depth_scene.h"
+
+namespace lander::perception {
+namespace {
+
+using testing::Box;
+using testing::Intrinsics;
+using testing::LookingDown;
+using testing::Plane;
+using testing::RenderDepth;
+using testing::Scene;
+using testing::TiltedPlane;
+
+constexpr double kFootprint = 0.5;  // m
+
+FrameInput Frame(const Scene& scene, const msgs::CameraIntrinsics& k,
+                 const Eigen::Isometry3d& T_W_C) {
+  FrameInput in;
+  in.depth = RenderDepth(scene, k, T_W_C);
+  in.intrinsics = k;
+  in.T_W_C = T_W_C;
+  in.vehicle_p_W = T_W_C.translation();
+  in.footprint_radius = kFootprint;
+  return in;
+}
+
+PaperDetectorOptions WithLayers() {
+  PaperDetectorOptions o;
+  o.keep_layers = true;
+  return o;
+}
+
+// distance in px from pixel (u, v) to the first pixel outside the image
+double BorderDistance(int u, int v, int cols, int rows) {
+  return std::min(std::min(u + 1, cols - u), std::min(v + 1, rows - v));
+}
+
+TEST(PaperDetector, LevelPlaneHasSitesEverywhereButWithinTheFootprintOfTheBorder) {
+  const auto k = Intrinsics(320, 240);
+  const FrameInput in = Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));
+  PaperDetector detector(WithLayers());
+  const FrameResult r = detector.Detect(in);
+  ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
+  EXPECT_EQ(r.valid_pixels, k.width * k.height);
+  const double radius_px = k.fx * kFootprint / 10.0;  // pinhole projection of the footprint
+  int wrong = 0;
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      const bool expected = BorderDistance(u, v, k.width, k.height) >= radius_px;
+      wrong += expected != (r.candidate_mask.at<uint8_t>(v, u) != 0);
+    }
+  EXPECT_EQ(wrong, 0);
+  ASSERT_FALSE(r.dense.empty());
+  for (const DenseSite& s : r.dense) {
+    EXPECT_NEAR(s.p_W.z(), 0.0, 1e-4);
+    EXPECT_NEAR(s.slope_deg, 0.0, 0.1);
+  }
+}
+
+class TiltedPlaneTest : public ::testing::TestWithParam<double> {};  // camera roll, deg
+
+TEST_P(TiltedPlaneTest, TenDegreesGivesSitesTwentyDoesNot) {
+  const double roll = GetParam();
+  const auto k = Intrinsics(320, 240);
+  const Eigen::Isometry3d T_W_C = LookingDown({0, 0, 10}, roll);
+  PaperDetector detector(WithLayers());
+
+  const FrameResult ten = detector.Detect(Frame({{TiltedPlane(10.0)}, {}, {}}, k, T_W_C));
+  ASSERT_EQ(ten.status, FrameStatus::kOk) << ten.message;
+  EXPECT_GT(ten.candidate_pixels, k.width * k.height / 4);
+  ASSERT_FALSE(ten.dense.empty());
+  // normals are in the world frame: the slope is the plane's whatever the camera's roll
+  for (const DenseSite& s : ten.dense) EXPECT_NEAR(s.slope_deg, 10.0, 0.2);
+
+  const FrameResult twenty = detector.Detect(Frame({{TiltedPlane(20.0)}, {}, {}}, k, T_W_C));
+  ASSERT_EQ(twenty.status, FrameStatus::kOk) << twenty.message;
+  EXPECT_EQ(twenty.candidate_pixels, 0);
+  EXPECT_TRUE(twenty.dense.empty());
+}
+
+INSTANTIATE_TEST_SUITE_P(CameraLevelAndRolled, TiltedPlaneTest, ::testing::Values(0.0, 10.0));
+
+TEST(PaperDetector, SteepnessScoreIsTheGaussianOfTheWorldFrameSlope) {
+  const auto k = Intrinsics(160, 120);
+  PaperDetector detector(WithLayers());
+  for (const double roll : {0.0, 10.0}) {
+    const FrameResult r =
+        detector.Detect(Frame({{TiltedPlane(10.0)}, {}, {}}, k, LookingDown({0, 0, 10}, roll)));
+    const cv::Mat& j_n = r.FindLayer("steepness")->map;
+    const double theta = 10.0 / 15.0;  // in units of theta_th
+    EXPECT_NEAR(j_n.at<float>(60, 80), std::exp(-theta * theta / 2.0), 1e-3) << "roll " << roll;
+  }
+}
+
+// horizontal distance from p to an axis-aligned box's footprint (0 inside)
+double DistanceToBox(const Eigen::Vector3d& p, const Box& b) {
+  const double dx = std::max({b.min.x() - p.x(), 0.0, p.x() - b.max.x()});
+  const double dy = std::max({b.min.y() - p.y(), 0.0, p.y() - b.max.y()});
+  return std::hypot(dx, dy);
+}
+
+TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
+  const auto k = Intrinsics(640, 480);
+  const Box box{{1.0, 0.5, 0.0}, {1.5, 1.0, 0.5}};
+  const Eigen::Isometry3d T_W_C = LookingDown({0, 0, 10});
+  const FrameInput in = Frame({{Plane{}}, {box}, {}}, k, T_W_C);
+  // an edge is located to a pixel: allow one pixel's width at the ground (~2.4 cm at 10 m)
+  const double pixel_m = 10.0 / k.fx;
+  // the sim preset, and a low threshold that leaves the footprint filter as the binding test
+  for (const double threshold : {0.72, 0.3}) {
+    PaperDetectorOptions options = WithLayers();
+    options.threshold = threshold;
+    PaperDetector detector(options);
+    const FrameResult r = detector.Detect(in);
+    ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
+    ASSERT_GT(r.candidate_pixels, 0);
+    double closest = 1e9;
+    for (int v = 0; v < k.height; ++v)
+      for (int u = 0; u < k.width; ++u) {
+        if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
+        const Eigen::Vector3d p = testing::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
+        ASSERT_LT(p.z(), 0.01) << "a site on the box top at " << u << "," << v;
+        closest = std::min(closest, DistanceToBox(p, box));
+      }
+    EXPECT_GE(closest, kFootprint - pixel_m) << "threshold " << threshold;
+    if (threshold < 0.5) {
+      EXPECT_LT(closest, kFootprint + 10 * pixel_m) << "the footprint filter is far too cautious";
+    }
+    for (const DenseSite& s : r.dense) EXPECT_GE(DistanceToBox(s.p_W, box), kFootprint - pixel_m);
+  }
+
+  SitePipeline pipeline(PerceptionOptions{});
+  const PipelineResult p = pipeline.Process(in);
+  ASSERT_FALSE(p.clusters.sites.empty());
+  for (const LandingSite& s : p.clusters.sites)
+    EXPECT_GE(DistanceToBox(s.p_W, box), kFootprint - pixel_m) << "site " << s.id;
+}
+
+TEST(PaperDetector, NanHolesNeverBecomeSitesAndKeepAFootprintAway) {
+  const auto k = Intrinsics(320, 240);
+  FrameInput in = Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));
+  cv::circle(in.depth, {100, 120}, 15, cv::Scalar(std::nan("")), cv::FILLED);
+  for (int i = 0; i < 40; ++i) in.depth.at<float>((i * 37) % 240, (i * 91) % 320) = std::nanf("");
+  in.depth.at<float>(10, 300) = 50.0f;  // beyond max_depth: invalid too
+  PaperDetector detector(WithLayers());
+  const FrameResult r = detector.Detect(in);
+  ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
+  ASSERT_GT(r.candidate_pixels, 0);
+
+  cv::Mat valid = (in.depth == in.depth) & (in.depth <= 20.0f), to_hole;  // NaN != NaN
+  cv::distanceTransform(valid, to_hole, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const float radius_px = static_cast<float>(k.fx * kFootprint / 10.0);
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
+      ASSERT_TRUE(valid.at<uint8_t>(v, u)) << u << "," << v;
+      ASSERT_GE(to_hole.at<float>(v, u), radius_px - 1.0f) << u << "," << v;
+    }
+  for (const DenseSite& s : r.dense)
+    EXPECT_TRUE(valid.at<uint8_t>(cvRound(s.pixel.y), cvRound(s.pixel.x)));
+}
+
+TEST(PaperDetector, DegenerateImagesGiveEmptyResults) {
+  PaperDetector detector;
+  FrameInput in;
+  in.intrinsics = Intrinsics(64, 48);
+  in.depth = cv::Mat(48, 64, CV_32F, cv::Scalar(std::nan("")));
+  FrameResult r = detector.Detect(in);
+  EXPECT_EQ(r.status, FrameStatus::kNoValidDepth);
+  EXPECT_TRUE(r.dense.empty());
+  EXPECT_NE(r.message.find("no sites"), std::string::npos) << r.message;
+
+  for (const int size : {1, 2, 4}) {
+    in.intrinsics = Intrinsics(size, size);
+    in.depth = cv::Mat(size, size, CV_32F, cv::Scalar(10.0f));
+    r = detector.Detect(in);
+    EXPECT_EQ(r.status, FrameStatus::kImageTooSmall) << size;
+    EXPECT_TRUE(r.dense.empty());
+  }
+  in.intrinsics = Intrinsics(5, 5);
+  in.depth = cv::Mat(5, 5, CV_32F, cv::Scalar(10.0f));
+  r = detector.Detect(in);
+  EXPECT_EQ(r.status, FrameStatus::kOk) << r.message;
+  EXPECT_TRUE(r.dense.empty()) << "a 5x5 image cannot hold a 0.5 m footprint at 10 m";
+}
+
+TEST(PaperDetector, BadInputIsReportedNotThrown) {
+  PaperDetector detector;
+  FrameInput in;
+  in.intrinsics = Intrinsics(64, 48);
+  in.depth = cv::Mat(48, 64, CV_64F, cv::Scalar(10.0));
+  FrameResult r = detector.Detect(in);
+  EXPECT_EQ(r.status, FrameStatus::kInvalidInput);
+  EXPECT_NE(r.message.find("depth"), std::string::npos) << r.message;
+
+  in.depth = cv::Mat(48, 64, CV_32F, cv::Scalar(10.0f));
+  in.footprint_radius = -1.0;
+  r = detector.Detect(in);
+  EXPECT_EQ(r.status, FrameStatus::kInvalidInput);
+  EXPECT_NE(r.message.find("footprint_radius"), std::string::npos) << r.message;
+
+  in.footprint_radius = 0.5;
+  in.intrinsics.fx = std::nan("");
+  r = detector.Detect(in);
+  EXPECT_NE(r.message.find("intrinsics.fx"), std::string::npos) << r.message;
+
+  in.intrinsics = Intrinsics(65, 48);
+  r = detector.Detect(in);
+  EXPECT_NE(r.message.find("does not match"), std::string::npos) << r.message;
+}
+
+TEST(PaperDetector, EveryStageIsTimedInTableOrder) {
+  const auto k = Intrinsics(160, 120);
+  PaperDetector detector;
+  const FrameResult r = detector.Detect(Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10})));
+  const char* stages[] = {"depth_accuracy", "flatness",  "steepness",
+                          "energy",         "final_map", "dense_detection"};
+  ASSERT_EQ(r.timing.stages.size(), std::size(stages));
+  for (size_t i = 0; i < std::size(stages); ++i) {
+    EXPECT_EQ(r.timing.stages[i].name, stages[i]);
+    EXPECT_GE(r.timing.stages[i].ms, 0.0);
+    EXPECT_GT(r.timing.stages[i].bytes, 0u);
+  }
+  EXPECT_NE(FormatTimingTable(r.timing).find("total"), std::string::npos);
+}
+
+TEST(PaperDetector, IsDeterministic) {
+  const auto k = Intrinsics(320, 240);
+  const FrameInput in =
+      Frame({{Plane{}}, {Box{{1, 0.5, 0}, {1.5, 1, 0.5}}}, {}}, k, LookingDown({0.3, -0.2, 8}, 5));
+  PaperDetector a, b;
+  const FrameResult ra = a.Detect(in), rb = b.Detect(in), ra2 = a.Detect(in);
+  ASSERT_EQ(ra.dense.size(), rb.dense.size());
+  ASSERT_EQ(ra.dense.size(), ra2.dense.size());
+  for (size_t i = 0; i < ra.dense.size(); ++i) {
+    EXPECT_EQ(ra.dense[i].p_W, rb.dense[i].p_W);
+    EXPECT_EQ(ra.dense[i].score, rb.dense[i].score);
+    EXPECT_EQ(ra.dense[i].p_W, ra2.dense[i].p_W);
+  }
+}
+
+TEST(PaperDetector, LargerFootprintNeverAddsCandidates) {
+  const auto k = Intrinsics(320, 240);
+  FrameInput in =
+      Frame({{Plane{}}, {Box{{1, 0.5, 0}, {1.5, 1, 0.5}}}, {}}, k, LookingDown({0, 0, 10}));
+  PaperDetector detector;
+  int previous = k.width * k.height + 1;
+  for (const double radius : {0.2, 0.5, 1.0, 2.0}) {
+    in.footprint_radius = radius;
+    const int candidates = detector.Detect(in).candidate_pixels;
+    EXPECT_LE(candidates, previous) << radius;
+    previous = candidates;
+  }
+}
+
+}  // namespace
+}  // namespace lander::perception

@@ -1,0 +1,81 @@
+// stereo matching of the rendered pair against the depth buffer, on a textured scene with relief.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "render/stereo_rig.h"
+#include "tests/render/test_scene.h"
+#include "tests/render/textured_world.h"
+
+namespace lander::render {
+namespace {
+
+struct Agreement {
+  double valid_fraction = 0.0;           // of all pixels, valid in stereo
+  double median_relative_error = 1e300;  // |stereo - gt| / gt over pixels valid in both
+};
+
+Agreement Compare(const cv::Mat& stereo, const cv::Mat& gt) {
+  std::vector<double> errors;
+  int valid = 0;
+  for (int row = 0; row < gt.rows; ++row) {
+    for (int col = 0; col < gt.cols; ++col) {
+      const float s = stereo.at<float>(row, col), g = gt.at<float>(row, col);
+      if (std::isnan(s)) continue;
+      ++valid;
+      if (!std::isnan(g)) errors.push_back(std::abs(s - g) / g);
+    }
+  }
+  Agreement a;
+  a.valid_fraction = static_cast<double>(valid) / gt.total();
+  if (!errors.empty()) {
+    std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+    a.median_relative_error = errors[errors.size() / 2];
+  }
+  return a;
+}
+
+// renders the same pose in gt and stereo mode
+class StereoDepth : public ::testing::Test {
+ protected:
+  Agreement From(const Eigen::Vector3d& p_W, double yaw,
+                 const sim::WorldMjcf& world = StereoTestWorld()) {
+    TestScene scene = MakeScene(world);
+    scene.PlaceLeftCamera(p_W, yaw);
+    StereoRigOptions gt_options, stereo_options;
+    stereo_options.depth_mode = DepthMode::kStereo;
+    StereoRig gt(scene.model.get(), scene.camera, gt_options, 1);
+    StereoRig stereo(scene.model.get(), scene.camera, stereo_options, 1);
+    const StereoRenderResult g = gt.Render(scene.data.get(), 0.0);
+    const StereoRenderResult s = stereo.Render(scene.data.get(), 0.0);
+    EXPECT_TRUE(g.status.ok() && s.status.ok());
+    // the colour views are the same in both modes: the matcher saw the pair gt was rendered with
+    EXPECT_EQ(cv::norm(g.frame.left, s.frame.left, cv::NORM_INF), 0.0);
+    return Compare(s.frame.depth, g.frame.depth);
+  }
+};
+
+TEST_F(StereoDepth, TexturedReliefFromTenMetres) {
+  const Agreement a = From(Eigen::Vector3d(0.0, 0.0, 10.0), 0.0);
+  EXPECT_GE(a.valid_fraction, 0.85);
+  EXPECT_LE(a.median_relative_error, 0.02);
+}
+
+TEST_F(StereoDepth, TexturedReliefFromTenMetresTurnedAndShifted) {
+  const Agreement a = From(Eigen::Vector3d(0.8, -1.1, 10.0), 0.6);
+  EXPECT_GE(a.valid_fraction, 0.85);
+  EXPECT_LE(a.median_relative_error, 0.02);
+}
+
+TEST_F(StereoDepth, TexturedSlopeFromTenMetresHasNoPixelLocking) {
+  // 4.4..5.6 px of disparity across the view: sgbm alone is off by up to ~0.2 px where
+  // the true disparity is between whole pixels (median error 2.6% without refinement)
+  const Agreement a = From(Eigen::Vector3d(0.0, 0.0, 10.0), 0.3, TexturedSlopeWorld(3, 0.15));
+  EXPECT_GE(a.valid_fraction, 0.85);
+  EXPECT_LE(a.median_relative_error, 0.01);
+}
+
+}  // namespace
+}  // namespace lander::render

@@ -1,0 +1,11 @@
+lander_add_test(worlds_test LABEL worlds
+  SOURCES
+    generator_test.cc
+    ground_truth_test.cc
+    mesh_import_test.cc
+    vehicle_drop_test.cc
+    world_spec_test.cc
+  DEPS lander::worlds lander::sim)
+
+target_sources(lander_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/worlds_bench.cc)
+target_link_libraries(lander_bench PRIVATE lander::worlds)

@@ -1,0 +1,57 @@
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "sim/world_mjcf.h"
+#include "worlds/map_frame.h"
+#include "worlds/safety_map.h"
+
+namespace lander::worlds {
+
+struct GroundTruthOptions {
+  double cell = 0.05;    // m, side of a map cell
+  SafetyOptions safety;  // when a cell is safe to land on
+
+  std::string Validate() const;  // "" or the first offending field, e.g. "safety.max_slope ..."
+};
+
+// the world's true surface and where it is safe to land, for scoring and detector evaluation.
+// computed once from the world itself; queries outside the map give NaN / not safe
+class GroundTruth {
+ public:
+  // ray casts down onto the static collision geoms of a compiled model over the area
+  static GroundTruth FromModel(const mjModel* m, const Eigen::AlignedBox2d& area,
+                               const GroundTruthOptions& options);
+  // compiles the world alone (sim::LoadMjcf) and casts onto it
+  static GroundTruth FromWorld(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& area,
+                               const GroundTruthOptions& options);
+  // from a height map already at hand (CV_32F metres, NaN where no surface)
+  static GroundTruth FromHeightMap(cv::Mat height, const MapFrame& frame,
+                                   const GroundTruthOptions& options);
+
+  double HeightAt(double x, double y) const;  // m, surface height of the cell; NaN outside
+  double SlopeAt(double x, double y) const;   // deg, of the plane over the footprint; NaN if none
+  double RoughnessAt(double x, double y) const;  // m
+  bool SafeAt(double x, double y) const;
+
+  const MapFrame& frame() const { return frame_; }
+  const cv::Mat& height() const { return height_; }  // CV_32F m
+  const SafetyMaps& safety() const { return safety_; }
+  const GroundTruthOptions& options() const { return options_; }
+  double SafeFraction() const;  // share of the map's cells that are safe
+
+ private:
+  float At(const cv::Mat& map, double x, double y) const;
+
+  MapFrame frame_;
+  cv::Mat height_;
+  SafetyMaps safety_;
+  GroundTruthOptions options_;
+};
+
+}  // namespace lander::worlds

@@ -1,0 +1,170 @@
+#include "worlds/world_spec.h"
+
+#include <stdexcept>
+
+#include "autonomy/core/validation.h"
+#include "worlds/did_you_mean.h"
+
+namespace lander::worlds {
+namespace {
+
+std::string Range(const char* min_name, double min, const char* max_name, double max,
+                  double lowest) {
+  if (!std::isfinite(min) || min < lowest) {
+    return FieldError(min_name, min, "must be >= " + std::to_string(lowest));
+  }
+  if (!std::isfinite(max) || max < min) return FieldError(max_name, max, "must be >= the minimum");
+  return "";
+}
+
+std::string Fraction(const char* name, double x) {
+  if (!std::isfinite(x) || x < 0.0 || x > 1.0) return FieldError(name, x, "must be in [0, 1]");
+  return "";
+}
+
+std::string Count(const char* name, int n, int max) {
+  if (n < 0 || n > max) return FieldError(name, n, "must be in [0, " + std::to_string(max) + "]");
+  return "";
+}
+
+}  // namespace
+
+std::string WorldSpec::Validate() const {
+  // absurd areas would exhaust memory in the heightfield and the ground-truth maps
+  if (!IsPositive(size_x) || size_x > 1000.0)
+    return FieldError("size_x", size_x, "must be in (0, 1000]");
+  if (!IsPositive(size_y) || size_y > 1000.0)
+    return FieldError("size_y", size_y, "must be in (0, 1000]");
+  if (!IsNonNegative(launch_pad_radius) || 2.0 * launch_pad_radius > std::min(size_x, size_y)) {
+    return FieldError("launch_pad_radius", launch_pad_radius, "must be >= 0 and fit the area");
+  }
+  if (!IsPositive(ground_cell) || ground_cell > 0.25 * std::min(size_x, size_y) ||
+      (size_x / ground_cell + 1) * (size_y / ground_cell + 1) > 2.0e7) {
+    return FieldError("ground_cell", ground_cell,
+                      "must be > 0, at most a quarter of the area and give <= 2e7 samples");
+  }
+  if (!IsNonNegative(ground_roughness) || ground_roughness > 1.0) {
+    return FieldError("ground_roughness", ground_roughness, "must be in [0, 1]");
+  }
+  if (!IsNonNegative(mound_density) || mound_density > 100.0) {
+    return FieldError("mound_density", mound_density, "must be in [0, 100]");
+  }
+  if (!IsNonNegative(mound_height_max) || mound_height_max > 20.0) {
+    return FieldError("mound_height_max", mound_height_max, "must be in [0, 20]");
+  }
+  if (!IsPositive(mound_radius_min))
+    return FieldError("mound_radius_min", mound_radius_min, "must be > 0");
+  if (std::string e =
+          Range("mound_radius_min", mound_radius_min, "mound_radius_max", mound_radius_max, 0.0);
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = Count("building_count", building_count, 200); !e.empty()) return e;
+  if (!IsPositive(building_size_min)) {
+    return FieldError("building_size_min", building_size_min, "must be > 0");
+  }
+  if (std::string e = Range("building_size_min", building_size_min, "building_size_max",
+                            building_size_max, 1.0);
+      !e.empty()) {
+    return e;
+  }
+  if (building_count > 0 && building_size_max > 0.5 * std::min(size_x, size_y)) {
+    return FieldError("building_size_max", building_size_max, "must be <= half the area's side");
+  }
+  if (slab_count_max < 1 || slab_count_max > 8) {
+    return FieldError("slab_count_max", slab_count_max, "must be in [1, 8]");
+  }
+  if (!IsPositive(slab_thickness) || slab_thickness > 2.0) {
+    return FieldError("slab_thickness", slab_thickness, "must be in (0, 2]");
+  }
+  if (std::string e = Range("slab_tilt_min", slab_tilt_min, "slab_tilt_max", slab_tilt_max, 0.0);
+      !e.empty()) {
+    return e;
+  }
+  if (slab_tilt_max > 80.0) return FieldError("slab_tilt_max", slab_tilt_max, "must be <= 80 deg");
+  if (std::string e = Fraction("flat_slab_fraction", flat_slab_fraction); !e.empty()) return e;
+  if (!IsPositive(wall_height_max) || wall_height_max > 30.0) {
+    return FieldError("wall_height_max", wall_height_max, "must be in (0, 30]");
+  }
+  if (!IsPositive(wall_thickness) || wall_thickness > 2.0) {
+    return FieldError("wall_thickness", wall_thickness, "must be in (0, 2]");
+  }
+  if (!IsNonNegative(debris_density) || debris_density > 500.0) {
+    return FieldError("debris_density", debris_density, "must be in [0, 500]");
+  }
+  if (std::string e =
+          Range("debris_size_min", debris_size_min, "debris_size_max", debris_size_max, 0.02);
+      !e.empty()) {
+    return e;
+  }
+  if (debris_size_max > 5.0) return FieldError("debris_size_max", debris_size_max, "must be <= 5");
+  if (std::string e = Fraction("debris_clustering", debris_clustering); !e.empty()) return e;
+  if (!IsNonNegative(debris_pile_density) || debris_pile_density > 10.0) {
+    return FieldError("debris_pile_density", debris_pile_density, "must be in [0, 10]");
+  }
+  if (!IsPositive(debris_pile_radius) || debris_pile_radius > 50.0) {
+    return FieldError("debris_pile_radius", debris_pile_radius, "must be in (0, 50]");
+  }
+  if (std::string e = Count("car_count", car_count, 1000); !e.empty()) return e;
+  if (std::string e = Fraction("car_overturned_fraction", car_overturned_fraction); !e.empty()) {
+    return e;
+  }
+  if (std::string e = Count("tree_count", tree_count, 1000); !e.empty()) return e;
+  if (std::string e = Count("pole_count", pole_count, 1000); !e.empty()) return e;
+  if (std::string e = Count("broken_wall_count", broken_wall_count, 1000); !e.empty()) return e;
+  if (texture_size < 16 || texture_size > 4096) {
+    return FieldError("texture_size", texture_size, "must be in [16, 4096]");
+  }
+  if (!IsPositive(texture_period) || texture_period > 100.0) {
+    return FieldError("texture_period", texture_period, "must be in (0, 100]");
+  }
+  return "";
+}
+
+std::vector<std::string> PresetNames() {
+  return {"collapsed_block", "rubble_field", "flat_control"};
+}
+
+WorldSpec Preset(const std::string& name) {
+  WorldSpec s;  // the defaults are the collapsed city block
+  if (name == "collapsed_block") return s;
+  if (name == "rubble_field") {
+    // dense debris everywhere, steep slabs: few safe spots
+    s.building_count = 3;
+    s.slab_tilt_min = 5.0;
+    s.slab_tilt_max = 40.0;
+    s.flat_slab_fraction = 0.15;
+    s.mound_density = 3.0;
+    s.mound_height_max = 1.8;
+    s.debris_density = 60.0;
+    s.debris_clustering = 0.5;
+    s.debris_pile_density = 0.6;
+    s.car_count = 4;
+    s.tree_count = 5;
+    s.pole_count = 6;
+    s.broken_wall_count = 10;
+    return s;
+  }
+  if (name == "flat_control") {
+    // mostly flat open ground with a little clutter: a sanity world
+    s.building_count = 0;
+    s.mound_density = 0.0;
+    s.ground_roughness = 0.005;
+    s.debris_density = 0.5;
+    s.debris_clustering = 0.0;
+    s.debris_pile_density = 0.0;
+    s.debris_size_max = 0.5;
+    s.car_count = 2;
+    s.car_overturned_fraction = 0.0;
+    s.tree_count = 2;
+    s.pole_count = 2;
+    s.broken_wall_count = 0;
+    return s;
+  }
+  const std::string guess = DidYouMean(name, PresetNames());
+  throw std::invalid_argument("unknown world preset '" + name + "'" +
+                              (guess.empty() ? "" : " (did you mean " + guess + "?)") +
+                              "; presets: collapsed_block, rubble_field, flat_control");
+}
+
+}  // namespace lander::worlds
