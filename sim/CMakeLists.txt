@@ -17,9 +17,11 @@ lander_add_module(sim
     world_mjcf.cc
   DEPS lander::core lander::msgs lander::sim_sensors mujoco::mujoco Eigen3::Eigen nlohmann_json::nlohmann_json)
 
-add_library(lander_sim_cli STATIC cli/fly_command.cc cli/vector_option.cc cli/detect_command.cc)
+add_library(lander_sim_cli STATIC
+  cli/detect_command.cc cli/fly_command.cc cli/vector_option.cc cli/world_command.cc)
 target_link_libraries(lander_sim_cli PUBLIC lander::sim CLI11::CLI11)
-target_link_libraries(lander_sim_cli PRIVATE lander::perception opencv_imgcodecs opencv_imgproc)
+target_link_libraries(lander_sim_cli PRIVATE lander::perception lander::render lander::worlds opencv_imgcodecs
+  opencv_imgproc)
 target_compile_options(lander_sim_cli PRIVATE ${LANDER_WARNINGS})
 
 add_executable(lander cli/lander_main.cc)

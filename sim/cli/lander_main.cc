@@ -5,6 +5,7 @@
 
 #include "sim/cli/detect_command.h"
 #include "sim/cli/fly_command.h"
+#include "sim/cli/world_command.h"
 #include "sim/mujoco_model.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   const cli::Command commands[] = {
       cli::AddFlyCommand(app),
       cli::AddDetectCommand(app),
+      cli::AddWorldCommand(app),
   };
 
   try {

@@ -9,3 +9,7 @@ lander_add_test(worlds_test LABEL worlds
 
 target_sources(lander_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/worlds_bench.cc)
 target_link_libraries(lander_bench PRIVATE lander::worlds)
+
+add_test(NAME worlds.cli_world_command
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/world_cli_test.sh $<TARGET_FILE:lander>)
+set_tests_properties(worlds.cli_world_command PROPERTIES LABELS worlds)

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# lander world: bad input is one message naming the problem, exit 2, nothing written; a good run
+# writes the whole folder.
+set -u
+lander=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+
+expect_rejected() {  # what-the-message-names args...
+  local name=$1
+  shift
+  "$lander" world "$@" --out "$work/out" >/dev/null 2>"$work/stderr"
+  local status=$?
+  if [ "$status" -ne 2 ] || ! grep -q -- "$name" "$work/stderr" || [ -e "$work/out" ] || [ -e "$work/out.partial" ]; then
+    echo "FAIL: 'world $*' exited $status, wrote $(ls "$work")"; cat "$work/stderr"; failures=$((failures + 1))
+  else
+    echo "ok: 'world $*' -> $(head -1 "$work/stderr")"
+  fi
+}
+
+expect_rejected rubble_fild --preset rubble_fild
+expect_rejected building_cont --set building_cont=3
+expect_rejected building_count --set building_count=abc
+expect_rejected --camera-pose --camera-pose 1,2
+expect_rejected --camera-pose --camera-pose 1,2,nan
+expect_rejected no_such_file --mesh "$work/no_such_file.obj"
+printf 'this is not a mesh\n' >"$work/garbage.obj"
+expect_rejected garbage.obj --mesh "$work/garbage.obj"
+
+"$lander" world --preset flat_control --seed 1 --camera-pose 0,0,8,0.5 --out "$work/good" >/dev/null ||
+  { echo "FAIL: good run"; failures=$((failures + 1)); }
+for f in world.xml gt_height.tiff gt_height.json gt_safety.png preview.png left.png right.png \
+  depth_gt.tiff depth_stereo.tiff depth_gt.png depth_stereo.png; do
+  [ -s "$work/good/$f" ] || { echo "FAIL: $f missing"; failures=$((failures + 1)); }
+done
+[ ! -e "$work/good.partial" ] || { echo "FAIL: partial folder left"; failures=$((failures + 1)); }
+
+echo "$failures failures"
+[ "$failures" -eq 0 ]
