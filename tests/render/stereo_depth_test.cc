@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 #include "render/stereo_rig.h"
 #include "tests/render/test_scene.h"
 #include "tests/render/textured_world.h"
+#include "worlds/generator.h"
+#include "worlds/world_spec.h"
 
 namespace lander::render {
 namespace {
@@ -65,6 +68,27 @@ TEST_F(StereoDepth, TexturedReliefFromTenMetres) {
 
 TEST_F(StereoDepth, TexturedReliefFromTenMetresTurnedAndShifted) {
   const Agreement a = From(Eigen::Vector3d(0.8, -1.1, 10.0), 0.6);
+  EXPECT_GE(a.valid_fraction, 0.85);
+  EXPECT_LE(a.median_relative_error, 0.02);
+}
+
+// the case: the procedural rubble presets, seen from 10 m above the centre
+TEST_F(StereoDepth, CollapsedBlockPresetFromTenMetres) {
+  worlds::WorldSpec spec = worlds::Preset("collapsed_block");
+  spec.seed = 5;
+  const Agreement a = From(Eigen::Vector3d(0.0, 0.0, 10.0), 0.0, worlds::Generate(spec).mjcf);
+  std::printf("  measured: collapsed_block %.1f%% valid, median relative error %.2f%%\n",
+              100.0 * a.valid_fraction, 100.0 * a.median_relative_error);
+  EXPECT_GE(a.valid_fraction, 0.85);
+  EXPECT_LE(a.median_relative_error, 0.02);
+}
+
+TEST_F(StereoDepth, RubbleFieldPresetFromTenMetres) {
+  worlds::WorldSpec spec = worlds::Preset("rubble_field");
+  spec.seed = 5;
+  const Agreement a = From(Eigen::Vector3d(3.0, -2.0, 10.0), 0.4, worlds::Generate(spec).mjcf);
+  std::printf("  measured: rubble_field %.1f%% valid, median relative error %.2f%%\n",
+              100.0 * a.valid_fraction, 100.0 * a.median_relative_error);
   EXPECT_GE(a.valid_fraction, 0.85);
   EXPECT_LE(a.median_relative_error, 0.02);
 }

@@ -1,7 +1,7 @@
 // a textured analytic scene with relief for stereo matching: a ground plane and boxes and
 // ramps of several heights, every surface carrying seeded multi-scale noise with no specular
-// highlight (which would differ between the two views). stands in for a worlds/ rubble preset
-// until that module lands: StereoTestWorld() is the one place to switch.
+// highlight (which would differ between the two views). small and fast to build; the worlds/
+// rubble presets are matched too (stereo_depth_test.cc).
 #pragma once
 
 #include <cstdint>
