@@ -5,9 +5,11 @@
 #include <cmath>
 
 #include "autonomy/control/position_controller.h"
+#include "autonomy/planning/landing_planner.h"
 #include "sim/simulator.h"
 #include "tests/control/segments.h"
 #include "tests/control/sim_harness.h"
+#include "tests/planning/scene.h"
 
 namespace lander::control::testing {
 namespace {
@@ -82,7 +84,7 @@ TEST(Landing, DescentOntoFlatGroundDetectsTouchdownAndCutsTheMotors) {
 }
 
 TEST(Landing, FlyToASlabAndLandOnItWithinTwentyCentimetres) {
-  // a 3 m x 3 m slab, 0.6 m high; the reference (hand-made until the planner is wired in) is
+  // a 3 m x 3 m slab, 0.6 m high; the controller alone, on a hand-made reference:
   // a straight line at up to 2 m/s to 2 m above the site, and a vertical descent onto it
   sim::WorldMjcf world = sim::FlatWorld();
   world.worldbody += R"(
@@ -116,6 +118,53 @@ TEST(Landing, FlyToASlabAndLandOnItWithinTwentyCentimetres) {
   EXPECT_NEAR(sim.truth().p_W.z(), site.z() + gear, 0.02);  // on the slab, not beside it
   EXPECT_LE(-contacts.impact_velocity_W.z(), 0.5);
   EXPECT_LE(r.max_sink_last_metre, 0.5);
+  ExpectRestingOnFourFeet(sim);
+}
+
+// the whole landing of the paper's section III-D: RRT* on the OctoMap around a wall, pruning,
+// minimum snap with optimised times, flown by the MPC and finished by the final descent
+TEST(Landing, PlanAroundAWallAndLandOnASlabWithinTwentyCentimetres) {
+  // a 3 m x 3 m slab 0.6 m high behind a 5 m wall that stands between it and the start
+  sim::WorldMjcf world = sim::FlatWorld();
+  world.worldbody += R"(
+    <geom name="slab" type="box" size="1.5 1.5 0.3" pos="12 0 0.3" rgba=".6 .6 .6 1"/>
+    <geom name="wall" type="box" size="0.5 6 2.5" pos="6 0 2.5" rgba=".5 .4 .4 1"/>)";
+  // the planner's map of the same scene (the mapping module builds it from depth in flight)
+  const std::vector<planning::testing::Box> boxes = {{{-50, -50, -1}, {50, 50, 0}},
+                                                     {{10.5, -1.5, 0}, {13.5, 1.5, 0.6}},
+                                                     {{5.5, -6, 0}, {6.5, 6, 5}}};
+  const octomap::OcTree map = planning::testing::BuildScene(boxes, Eigen::Vector3d(-4, -10, -1),
+                                                            Eigen::Vector3d(18, 10, 10));
+
+  sim::SimOptions options;
+  options.start.p_W = Eigen::Vector3d(0, 0, 3);
+  sim::Simulator sim(options, world);
+  PositionController controller(OptionsFor(options));
+  controller.Hold(Eigen::Vector3d(0, 0, 3.25), 0.0);
+  ASSERT_TRUE(Fly(sim, controller, 3.0));
+
+  const Eigen::Vector3d site(12.2, 0.3, 0.6);
+  const planning::LandingPlan plan =
+      planning::PlanLanding(map, FromTruth(sim.truth()), site, planning::LandingPlannerOptions{});
+  ASSERT_EQ(plan.status, planning::LandingPlanStatus::kSuccess) << plan.message;
+  // the path has to climb over or go round the wall: more than a straight line
+  ASSERT_GE(plan.waypoints_W.size(), 3u);
+  const planning::PolynomialTrajectory& trajectory = plan.trajectory;
+  controller.Land([&trajectory](double t) { return trajectory.Sample(t); }, site);
+  const LandingResult r =
+      FlyLanding(sim, controller, plan.summary.trajectory_duration + 15.0, site.z());
+
+  const sim::ContactReport& contacts = sim.contacts();
+  const double miss = (sim.truth().p_W.head<2>() - site.head<2>()).norm();
+  std::cout << "  measured: planned " << plan.waypoints_W.size() << " waypoints, "
+            << plan.summary.trajectory_duration << " s; landed " << miss
+            << " m from the site, impact " << -contacts.impact_velocity_W.z() << " m/s\n";
+  ASSERT_EQ(controller.mode(), ControlMode::kLanded);
+  EXPECT_LE(miss, 0.2);
+  EXPECT_NEAR(sim.truth().p_W.z(), site.z() + options.vehicle.gear_height, 0.02);
+  EXPECT_LE(-contacts.impact_velocity_W.z(), 0.5);
+  EXPECT_LE(r.max_sink_last_metre, 0.5);
+  EXPECT_TRUE(r.motors_off_after);
   ExpectRestingOnFourFeet(sim);
 }
 
