@@ -1,8 +1,8 @@
 #include <cmath>
 #include <string>
 
-#include "autonomy/perception/detector.h"
 #include "autonomy/core/validation.h"
+#include "autonomy/perception/detector.h"
 
 namespace lander::perception {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "autonomy/planning/path_pruning.h"
 #include "autonomy/core/validation.h"
+#include "autonomy/planning/path_pruning.h"
 
 namespace lander::planning {
 namespace {

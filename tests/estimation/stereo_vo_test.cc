@@ -11,7 +11,6 @@ namespace {
 
 using testing::TexturedGround;
 
-
 // a downward camera (image top towards +x) at p_W
 Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
