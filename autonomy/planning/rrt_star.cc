@@ -15,27 +15,13 @@
 #include <sstream>
 
 #include "autonomy/core/validation.h"
+#include "autonomy/planning/seeded_rrt_star.h"
 
 namespace lander::planning {
 namespace {
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
-
-// the two places RRT* draws random numbers, each with its own seeded stream (see rrt_star.h)
-class SeededSampler : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-class SeededRrtStar : public og::RRTstar {
- public:
-  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTstar(si) {
-    rng_.setLocalSeed(seed);
-  }
-};
 
 Eigen::Vector3d ToVector(const ob::State* state) {
   const auto* s = state->as<ob::RealVectorStateSpace::StateType>();

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "autonomy/planning/minimum_snap.h"
+#include "autonomy/planning/seeded_rrt_star.h"
 
 namespace lander::planning::testing {
 namespace {
@@ -98,20 +99,6 @@ class EdgeValidator : public ob::MotionValidator {
  private:
   const CollisionChecker& checker_;
   PolynomialSteerOptions options_;
-};
-
-class SeededSampler : public ob::RealVectorStateSampler {
- public:
-  SeededSampler(const ob::StateSpace* space, std::uint32_t seed) : RealVectorStateSampler(space) {
-    rng_.setLocalSeed(seed);
-  }
-};
-
-class SeededRrtStar : public og::RRTstar {
- public:
-  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint32_t seed) : RRTstar(si) {
-    rng_.setLocalSeed(seed);
-  }
 };
 
 }  // namespace
