@@ -19,6 +19,8 @@ find_package(mujoco REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMesa REQUIRED IMPORTED_TARGET osmesa)
 find_package(octomap REQUIRED)
+find_package(Open3D REQUIRED)
+find_package(OpenMP REQUIRED)  # gcc's libgomp: caps open3d's threads
 find_package(ompl REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(assimp REQUIRED)

@@ -1,6 +1,7 @@
 #include "render/stereo_matcher.h"
 
 #include <limits>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -64,7 +65,8 @@ std::string StereoMatcherOptions::Validate() const {
   return "";
 }
 
-StereoMatcher::StereoMatcher(const StereoMatcherOptions& options) : options_(Validated(options)) {
+StereoMatcher::StereoMatcher(const StereoMatcherOptions& options)
+    : options_(Validated(options)), refiner_(options_.refine) {
   const int area = options_.block_size * options_.block_size;
   sgbm_ = cv::StereoSGBM::create(options_.min_disparity, options_.num_disparities,
                                  options_.block_size, options_.p1 * area, options_.p2 * area,
@@ -81,14 +83,16 @@ cv::Mat StereoMatcher::Disparity(const cv::Mat& left, const cv::Mat& right) {
   const short invalid = static_cast<short>((options_.min_disparity - 1) * 16);
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
   cv::Mat disparity(fixed_point_.size(), CV_32F);
-  for (int row = 0; row < disparity.rows; ++row) {
-    const short* in = fixed_point_.ptr<short>(row);
-    float* out = disparity.ptr<float>(row);
-    for (int col = 0; col < disparity.cols; ++col) {
-      out[col] = in[col] <= invalid ? kNaN : in[col] / 16.0f;
+  cv::parallel_for_(cv::Range(0, disparity.rows), [&](const cv::Range& rows) {
+    for (int row = rows.start; row < rows.end; ++row) {
+      const short* in = fixed_point_.ptr<short>(row);
+      float* out = disparity.ptr<float>(row);
+      for (int col = 0; col < disparity.cols; ++col) {
+        out[col] = in[col] <= invalid ? kNaN : in[col] / 16.0f;
+      }
     }
-  }
-  RefineDisparity(options_.refine, left_grey_, right_grey_, &disparity);
+  });
+  refiner_.Refine(left_grey_, right_grey_, &disparity);
   return disparity;
 }
 
@@ -97,15 +101,17 @@ cv::Mat StereoMatcher::Depth(const cv::Mat& left, const cv::Mat& right, double f
   cv::Mat depth = Disparity(left, right);
   const double fb = focal * baseline;
   constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
-  for (int row = 0; row < depth.rows; ++row) {
-    float* z = depth.ptr<float>(row);
-    for (int col = 0; col < depth.cols; ++col) {
-      // zero disparity is a point at infinity; NaN fails the comparison and stays NaN
-      const double d = z[col];
-      const double depth_m = d > 0.0 ? fb / d : kNaN;
-      z[col] = depth_m >= d_min && depth_m <= d_max ? static_cast<float>(depth_m) : kNaN;
+  cv::parallel_for_(cv::Range(0, depth.rows), [&](const cv::Range& rows) {
+    for (int row = rows.start; row < rows.end; ++row) {
+      float* z = depth.ptr<float>(row);
+      for (int col = 0; col < depth.cols; ++col) {
+        // zero disparity is a point at infinity; NaN fails the comparison and stays NaN
+        const double d = z[col];
+        const double depth_m = d > 0.0 ? fb / d : kNaN;
+        z[col] = depth_m >= d_min && depth_m <= d_max ? static_cast<float>(depth_m) : kNaN;
+      }
     }
-  }
+  });
   return depth;
 }
 

@@ -10,12 +10,14 @@ namespace lander::render {
 
 // opencv's semi-global block matching on a rectified pair, left image as reference. the
 // defaults are tuned for the downward 640x480 rig (f ~ 416 px, B = 0.12 m): disparity ~5 px at
-// 10 m and ~25 px at 2 m, so 48 disparities reach down to ~1 m.
+// 10 m and ~25 px at 2 m. 32 disparities reach down to ~1.6 m, which covers the survey (10 m up,
+// wall tops <= 4 m: <= 8 px) and the take-off altitude (3 m: 17 px); the matching cost grows with
+// the range (48 reach ~1 m at ~1.3x the time)
 struct StereoMatcherOptions {
   enum class Mode { kSgbm, kHh, kSgbm3Way, kHh4 };  // opencv's StereoSGBM modes
   Mode mode = Mode::kSgbm3Way;                      // 3-way: fastest, and parallel over rows
   int min_disparity = 0;                            // px, smallest disparity searched
-  int num_disparities = 48;                         // px, search range; a multiple of 16
+  int num_disparities = 32;                         // px, search range; a multiple of 16
   int block_size = 5;                               // px, odd side of the matched block
   // smoothness penalties per unit disparity change (1 px / more), for one grey channel; scaled
   // by block_size^2 inside as opencv recommends
@@ -51,7 +53,8 @@ class StereoMatcher {
  private:
   StereoMatcherOptions options_;
   cv::Ptr<cv::StereoSGBM> sgbm_;
-  cv::Mat left_grey_, right_grey_, fixed_point_;  // work buffers
+  SubpixelRefiner refiner_;
+  cv::Mat left_grey_, right_grey_, fixed_point_;  // work buffers, kept between frames
 };
 
 }  // namespace lander::render

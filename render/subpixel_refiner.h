@@ -20,8 +20,27 @@ struct SubpixelRefinerOptions {
   std::string Validate() const;
 };
 
-// refines `disparity` (CV_32F px, NaN invalid) of grey images left and right (CV_8UC1) in place
-void RefineDisparity(const SubpixelRefinerOptions& options, const cv::Mat& left,
-                     const cv::Mat& right, cv::Mat* disparity);
+// the refinement with its work buffers. they are kept between frames: on this machine a fresh
+// 640x480 float image costs more in page faults than the arithmetic done on it. rows are
+// processed in parallel (cv::parallel_for_); each pixel's result depends on its neighbourhood
+// only, so the output does not depend on the number of threads
+class SubpixelRefiner {
+ public:
+  // throws std::invalid_argument for invalid options
+  explicit SubpixelRefiner(const SubpixelRefinerOptions& options);
+
+  // refines `disparity` (CV_32F px, NaN invalid) of grey images left and right (CV_8UC1, the
+  // size of disparity) in place
+  void Refine(const cv::Mat& left, const cv::Mat& right, cv::Mat* disparity);
+
+  const SubpixelRefinerOptions& options() const { return options_; }
+
+ private:
+  SubpixelRefinerOptions options_;
+  cv::Mat rx_;               // d right / dx
+  cv::Mat ge_, gg_;          // per pixel g e and g^2 of the linearised residual
+  cv::Mat sum_ge_, sum_gg_;  // their window sums
+  cv::Mat initial_;          // the matcher's disparities, for the max_step test
+};
 
 }  // namespace lander::render

@@ -87,7 +87,7 @@ FlyResult RunFly(const FlyOptions& options) {
   }
 
   const ContactReport& contacts = sim.contacts();
-  const bool diverged = sim.status() == SimStatus::kDiverged;
+  const bool diverged = sim.status() != SimStatus::kOk;  // or contacts dropped
   result.ok = !diverged && !contacts.ever_crash_contact;
 
   nlohmann::json waypoints = nlohmann::json::array();

@@ -117,6 +117,10 @@ StepEvents Simulator::Step() {
   for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
     if (d->warning[w].number > 0) status_ = SimStatus::kDiverged;
   }
+  // a full contact or constraint buffer drops contacts: the vehicle could sink into the ground
+  for (int w : {mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
+    if (d->warning[w].number > 0) status_ = SimStatus::kBufferFull;
+  }
   ++step_;
   return events;
 }

@@ -45,7 +45,8 @@ struct StepEvents {
 
 enum class SimStatus {
   kOk,
-  kDiverged,  // mujoco met a non-finite state and reset it: the run is void
+  kDiverged,    // mujoco met a non-finite state and reset it: the run is void
+  kBufferFull,  // more contacts or constraints than <size> holds: contacts were dropped
 };
 
 // the lockstep loop of one vehicle in one world. each Step() advances physics by one step:

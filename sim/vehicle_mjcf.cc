@@ -57,8 +57,11 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
     << "  <compiler angle=\"radian\"/>\n"
     << "  <option timestep=\"" << Num(timestep) << "\" gravity=\"0 0 " << Num(-kGravity)
     << "\"/>\n"
-    // mujoco 2.2's default contact buffer (100) overflows when the vehicle lies on rubble
-    << "  <size nconmax=\"2000\" njmax=\"8000\"/>\n"
+    // mujoco 2.2's default contact buffer (100) overflows when the vehicle lies on rubble (a
+    // heightfield gives up to 50 contacts per geom). only the vehicle collides (the world is
+    // static), and 2.2 allocates njmax^2 doubles (efc_AR), so size for the vehicle: 8000 rows
+    // cost 512 MB and seconds per load; 2000 cost 32 MB and hold 500 pyramidal contacts
+    << "  <size nconmax=\"500\" njmax=\"2000\"/>\n"
     << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
     << "  <visual>\n"
     << "    <global offwidth=\"" << camera.width << "\" offheight=\"" << camera.height << "\"/>\n"

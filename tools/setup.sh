@@ -10,10 +10,16 @@ packages=(
   libmujoco-dev libqhull-dev libosmesa6-dev
   # autonomy
   libeigen3-dev libboost-dev libopencv-dev liboctomap-dev libompl-dev libnlopt-cxx-dev libnanoflann-dev
+  # the operator's mesh (open3d's TSDF; brings libGL/libGLX but no libEGL, see autonomy/mapping/tsdf_map.h)
+  libopen3d-dev
   # assets, configuration, command line
   libassimp-dev libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the scenario loader's libFuzzer target (-DLANDER_FUZZ=ON with clang)
+  clang libclang-rt-14-dev
+  # Monte Carlo: shards across processes and hosts, the report rendered headless in its test
+  parallel chromium
 )
 
 missing=()

@@ -53,30 +53,41 @@ void StateEstimator::OnBaro(const msgs::BaroSample& baro) { eskf_.UpdateBaro(bar
 
 void StateEstimator::OnStereo(const msgs::StereoFrame& frame) {
   if (!options_.use_vo || !health_.aligned) return;
-  const VoResult vo = vo_.Track(frame);
+  OnVo(frame.t, vo_.Track(frame), frame.T_B_C);
+}
+
+void StateEstimator::OnVo(double t, const VoResult& vo, const Eigen::Isometry3d& T_B_C) {
+  if (!options_.use_vo || !health_.aligned) return;
   health_.vo_status = vo.status;
   health_.vo_message = vo.message;
+  const auto clone = [&](int keyframe_id) {
+    eskf_.CloneKeyframePose();
+    cloned_keyframe_ = keyframe_id;
+  };
   switch (vo.status) {
     case VoStatus::kFailed:
       return;
     case VoStatus::kNewKeyframe:
-      eskf_.CloneKeyframePose();
+      clone(vo.keyframe_id);
       return;
     case VoStatus::kTracking:
       break;
   }
-  // the body motion the camera motion implies: T_Bkf_B = T_B_C T_Ckf_C T_C_B
-  const Eigen::Isometry3d& T_B_C = frame.T_B_C;
-  const Eigen::Isometry3d T_Bkf_B = T_B_C * vo.T_Ckf_C * T_B_C.inverse();
-  // vo covariance over [translation, rotation] in the camera frame, rotated into the body frame
-  Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-  A.topLeftCorner<3, 3>() = T_B_C.linear();
-  A.bottomRightCorner<3, 3>() = T_B_C.linear();
-  const Eigen::Matrix<double, 6, 6> covariance =
-      options_.vo_covariance_scale * A * vo.covariance * A.transpose();
-  if (eskf_.UpdateRelativePose(T_Bkf_B, covariance) == UpdateStatus::kFused)
-    health_.last_vo_fused = frame.t;
-  if (vo.became_keyframe >= 0) eskf_.CloneKeyframePose();
+  // a pose against a keyframe the filter never saw (vo ran before the alignment finished)
+  // cannot be fused; the next keyframe starts a usable chain
+  if (vo.keyframe_id == cloned_keyframe_) {
+    // the body motion the camera motion implies: T_Bkf_B = T_B_C T_Ckf_C T_C_B
+    const Eigen::Isometry3d T_Bkf_B = T_B_C * vo.T_Ckf_C * T_B_C.inverse();
+    // vo covariance over [translation, rotation] in the camera frame, rotated into the body
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    A.topLeftCorner<3, 3>() = T_B_C.linear();
+    A.bottomRightCorner<3, 3>() = T_B_C.linear();
+    const Eigen::Matrix<double, 6, 6> covariance =
+        options_.vo_covariance_scale * A * vo.covariance * A.transpose();
+    if (eskf_.UpdateRelativePose(T_Bkf_B, covariance) == UpdateStatus::kFused)
+      health_.last_vo_fused = t;
+  }
+  if (vo.became_keyframe >= 0) clone(vo.became_keyframe);
 }
 
 msgs::StateEstimate StateEstimator::Estimate() const {

@@ -58,6 +58,10 @@ class StateEstimator {
   void OnBaro(const msgs::BaroSample& baro);
   // T_B_C of the frame places the camera on the body
   void OnStereo(const msgs::StereoFrame& frame);
+  // a VO result of a frame taken at sim time t (s) by a camera at T_B_C on the body, from a
+  // StereoVo run elsewhere (its own thread, or a recorded flight replayed): OnStereo is Track()
+  // followed by this. a pose is fused only relative to the keyframe the filter has cloned
+  void OnVo(double t, const VoResult& vo, const Eigen::Isometry3d& T_B_C);
 
   msgs::StateEstimate Estimate() const;
   const EstimatorHealth& health() const { return health_; }
@@ -73,6 +77,7 @@ class StateEstimator {
   Eigen::Vector3d force_sum_B_ = Eigen::Vector3d::Zero();
   int force_count_ = 0;
   std::optional<double> first_imu_t_;  // s
+  int cloned_keyframe_ = -1;  // id of the VO keyframe whose pose the filter holds as its clone
 };
 
 }  // namespace lander::estimation

@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "autonomy/core/validation.h"
+#include "autonomy/estimation/row_match.h"
 
 namespace lander::estimation {
 namespace {
@@ -21,39 +22,7 @@ cv::Mat Gray(const cv::Mat& image) {
   return gray;
 }
 
-// refines a stereo match to sub-pixel disparity, as ORB-SLAM2 does: the sum of absolute
-// differences of a patch around the left point, slid along the row of the right image
-// around the coarse match, then a parabola through the best offset and its neighbours.
-// returns the refined disparity, or a negative value when the patch leaves the image or the
-// minimum lies on the search border
-double RefineDisparity(const cv::Mat& left, const cv::Mat& right, const cv::Point2f& pl,
-                       double coarse_disparity) {
-  constexpr int kHalf = 5;    // 11 x 11 patch
-  constexpr int kSearch = 3;  // px either side of the coarse match
-  const int u = static_cast<int>(std::lround(pl.x));
-  const int v = static_cast<int>(std::lround(pl.y));
-  const int ur = static_cast<int>(std::lround(pl.x - coarse_disparity));
-  if (v - kHalf < 0 || v + kHalf >= left.rows || u - kHalf < 0 || u + kHalf >= left.cols ||
-      ur - kHalf - kSearch < 0 || ur + kHalf + kSearch >= right.cols) {
-    return -1.0;
-  }
-  const cv::Mat patch = left(cv::Rect(u - kHalf, v - kHalf, 2 * kHalf + 1, 2 * kHalf + 1));
-  double cost[2 * kSearch + 1];
-  int best = 0;
-  for (int k = -kSearch; k <= kSearch; ++k) {
-    const cv::Mat candidate =
-        right(cv::Rect(ur + k - kHalf, v - kHalf, 2 * kHalf + 1, 2 * kHalf + 1));
-    cost[k + kSearch] = cv::norm(patch, candidate, cv::NORM_L1);
-    if (cost[k + kSearch] < cost[best + kSearch]) best = k;
-  }
-  if (best == -kSearch || best == kSearch) return -1.0;
-  const double c0 = cost[best + kSearch - 1], c1 = cost[best + kSearch],
-               c2 = cost[best + kSearch + 1];
-  const double denominator = c0 - 2.0 * c1 + c2;
-  const double offset = denominator > 0.0 ? 0.5 * (c0 - c2) / denominator : 0.0;
-  // the right point sits at ur + best + offset; disparity is the left column minus it
-  return u - (ur + best + offset);
-}
+constexpr int kGridCell = 32;  // px, cell of the keypoint grid the guided matching searches
 
 }  // namespace
 
@@ -64,11 +33,15 @@ std::string StereoVoOptions::Validate() const {
   if (max_hamming < 1 || max_hamming > 256)
     return FieldError("max_hamming", max_hamming, "must be in [1, 256]");
   if (!(ratio > 0.0 && ratio <= 1.0)) return FieldError("ratio", ratio, "must be in (0, 1]");
-  if (!IsPositive(max_row_difference)) {
-    return FieldError("max_row_difference", max_row_difference, "must be > 0");
-  }
   if (!IsPositive(min_disparity)) return FieldError("min_disparity", min_disparity, "must be > 0");
+  if (max_disparity < min_disparity + 2 || max_disparity > 255) {
+    return FieldError("max_disparity", max_disparity, "must be in [min_disparity + 2, 255]");
+  }
+  if (!(stereo_uniqueness > 0.0 && stereo_uniqueness <= 1.0)) {
+    return FieldError("stereo_uniqueness", stereo_uniqueness, "must be in (0, 1]");
+  }
   if (!IsPositive(max_depth)) return FieldError("max_depth", max_depth, "must be > 0");
+  if (!IsPositive(search_radius)) return FieldError("search_radius", search_radius, "must be > 0");
   if (min_inliers < 6)
     return FieldError("min_inliers", min_inliers, "must be >= 6 (PnP needs them)");
   if (!(keyframe_inlier_ratio > 0.0 && keyframe_inlier_ratio < 1.0)) {
@@ -80,6 +53,8 @@ std::string StereoVoOptions::Validate() const {
   if (!IsPositive(reprojection_error)) {
     return FieldError("reprojection_error", reprojection_error, "must be > 0");
   }
+  if (ransac_iterations < 1)
+    return FieldError("ransac_iterations", ransac_iterations, "must be >= 1");
   if (!IsPositive(pixel_sigma)) return FieldError("pixel_sigma", pixel_sigma, "must be > 0");
   return "";
 }
@@ -91,63 +66,122 @@ StereoVo::StereoVo(const StereoVoOptions& options) : options_(options) {
 }
 
 StereoVo::StereoPoints StereoVo::Triangulate(const msgs::StereoFrame& frame) const {
-  std::vector<cv::KeyPoint> left_kp, right_kp;
-  cv::Mat left_desc, right_desc;
-  const cv::Mat left_gray = Gray(frame.left);
-  const cv::Mat right_gray = Gray(frame.right);
-  orb_->detectAndCompute(left_gray, cv::noArray(), left_kp, left_desc);
-  orb_->detectAndCompute(right_gray, cv::noArray(), right_kp, right_desc);
+  std::vector<cv::KeyPoint> keypoints;
+  cv::Mat descriptors;
+  const cv::Mat left = Gray(frame.left);
+  const cv::Mat right = Gray(frame.right);
+  orb_->detectAndCompute(left, cv::noArray(), keypoints, descriptors);
   StereoPoints out;
-  if (left_kp.empty() || right_kp.empty()) return out;
+  if (keypoints.empty()) return out;
 
-  // rectified pair: candidates on the same row, to the left in the right image
-  const double f = frame.intrinsics.fx;
-  const double B = frame.baseline;
-  const double min_disparity = std::max(options_.min_disparity, f * B / options_.max_depth);
-  // right keypoints bucketed by row, so each left keypoint scans only its row band
-  const int rows = frame.right.rows;
-  std::vector<std::vector<int>> by_row(rows);
-  for (size_t j = 0; j < right_kp.size(); ++j) {
-    by_row[std::clamp(static_cast<int>(right_kp[j].pt.y), 0, rows - 1)].push_back(
-        static_cast<int>(j));
-  }
-  const int band = static_cast<int>(std::ceil(options_.max_row_difference));
-  for (size_t i = 0; i < left_kp.size(); ++i) {
-    const cv::Point2f& pl = left_kp[i].pt;
-    int best = -1, best_distance = 257, second_distance = 257;
-    const int row = static_cast<int>(pl.y);
-    for (int r = std::max(row - band, 0); r <= std::min(row + band, rows - 1); ++r) {
-      for (int j : by_row[r]) {
-        const cv::Point2f& pr = right_kp[j].pt;
-        if (std::abs(pl.y - pr.y) > options_.max_row_difference || pl.x - pr.x < min_disparity)
-          continue;
-        const int distance =
-            cv::hal::normHamming(left_desc.ptr<uchar>(i), right_desc.ptr<uchar>(j), left_desc.cols);
-        if (distance < best_distance) {
-          second_distance = best_distance;
-          best_distance = distance;
-          best = j;
-        } else if (distance < second_distance) {
-          second_distance = distance;
-        }
-      }
-    }
-    if (best < 0 || best_distance > options_.max_hamming ||
-        best_distance > options_.ratio * second_distance) {
-      continue;
-    }
-    const double disparity = RefineDisparity(left_gray, right_gray, pl, pl.x - right_kp[best].pt.x);
+  const auto& K = frame.intrinsics;
+  const double fB = K.fx * frame.baseline;
+  const double min_disparity = std::max(options_.min_disparity, fB / options_.max_depth);
+  RowMatchOptions row;
+  row.min_disparity = static_cast<int>(std::floor(min_disparity)) - 1;
+  row.max_disparity = options_.max_disparity;
+  row.uniqueness = options_.stereo_uniqueness;
+  out.descriptors.create(0, descriptors.cols, descriptors.type());
+  out.descriptors.reserve(keypoints.size());
+  for (size_t i = 0; i < keypoints.size(); ++i) {
+    const int u = static_cast<int>(std::lround(keypoints[i].pt.x));
+    const int v = static_cast<int>(std::lround(keypoints[i].pt.y));
+    const double disparity = MatchAlongRow(left, right, u, v, row);
     if (disparity < min_disparity) continue;
-    const double z = f * B / disparity;
-    const auto& K = frame.intrinsics;
-    out.keypoints.push_back(left_kp[i]);
-    out.descriptors.push_back(left_desc.row(i));
+    const double z = fB / disparity;
+    out.keypoints.push_back(keypoints[i]);
+    out.descriptors.push_back(descriptors.row(static_cast<int>(i)));
     // the point lies on the ray of the pixel the disparity was measured at
-    const double u = std::lround(pl.x), v = std::lround(pl.y);
     out.points_C.emplace_back(static_cast<float>((u - K.cx) * z / K.fx),
                               static_cast<float>((v - K.cy) * z / K.fy), static_cast<float>(z));
   }
   return out;
+}
+
+void StereoVo::Match(const StereoPoints& current, const msgs::CameraIntrinsics& K,
+                     const Eigen::Isometry3d* T_C_Ckf, std::vector<cv::Point3f>& object,
+                     std::vector<cv::Point2f>& image) const {
+  object.clear();
+  image.clear();
+  if (current.descriptors.empty()) return;
+  const int cols = current.descriptors.cols;
+  // per current keypoint, the keyframe point that matched it best (one-to-one matches)
+  std::vector<int> owner(current.keypoints.size(), -1), owner_distance(current.keypoints.size());
+  const auto accept = [&](int i, int j, int distance, int second) {
+    if (j < 0 || distance > options_.max_hamming || distance > options_.ratio * second) return;
+    if (owner[j] < 0 || distance < owner_distance[j]) {
+      owner[j] = i;
+      owner_distance[j] = distance;
+    }
+  };
+  if (T_C_Ckf == nullptr) {
+    cv::BFMatcher matcher(cv::NORM_HAMMING);
+    std::vector<std::vector<cv::DMatch>> knn;
+    matcher.knnMatch(keyframe_.descriptors, current.descriptors, knn, 2);
+    for (const auto& m : knn) {
+      if (m.empty()) continue;
+      accept(m[0].queryIdx, m[0].trainIdx, static_cast<int>(m[0].distance),
+             m.size() > 1 ? static_cast<int>(m[1].distance) : 257);
+    }
+  } else {
+    // the current keypoints in a grid; each projected keyframe point scans the cells its
+    // search circle touches
+    const int grid_cols = (K.width + kGridCell - 1) / kGridCell;
+    const int grid_rows = (K.height + kGridCell - 1) / kGridCell;
+    std::vector<std::vector<int>> grid(grid_cols * grid_rows);
+    for (size_t j = 0; j < current.keypoints.size(); ++j) {
+      const cv::Point2f& p = current.keypoints[j].pt;
+      const int c = std::clamp(static_cast<int>(p.x) / kGridCell, 0, grid_cols - 1);
+      const int r = std::clamp(static_cast<int>(p.y) / kGridCell, 0, grid_rows - 1);
+      grid[r * grid_cols + c].push_back(static_cast<int>(j));
+    }
+    const double radius = options_.search_radius;
+    const Eigen::Matrix3f R = T_C_Ckf->linear().cast<float>();
+    const Eigen::Vector3f t = T_C_Ckf->translation().cast<float>();
+    for (size_t i = 0; i < keyframe_.points_C.size(); ++i) {
+      const cv::Point3f& q = keyframe_.points_C[i];
+      const Eigen::Vector3f p = R * Eigen::Vector3f(q.x, q.y, q.z) + t;
+      if (p.z() <= 0.0f) continue;
+      const double u = K.fx * p.x() / p.z() + K.cx, v = K.fy * p.y() / p.z() + K.cy;
+      if (u < -radius || v < -radius || u > K.width + radius || v > K.height + radius) continue;
+      const int c0 = std::max(static_cast<int>(std::floor((u - radius) / kGridCell)), 0);
+      const int c1 =
+          std::min(static_cast<int>(std::floor((u + radius) / kGridCell)), grid_cols - 1);
+      const int r0 = std::max(static_cast<int>(std::floor((v - radius) / kGridCell)), 0);
+      const int r1 =
+          std::min(static_cast<int>(std::floor((v + radius) / kGridCell)), grid_rows - 1);
+      int best = -1, best_distance = 257, second_distance = 257;
+      const uchar* d = keyframe_.descriptors.ptr<uchar>(static_cast<int>(i));
+      for (int r = r0; r <= r1; ++r) {
+        for (int c = c0; c <= c1; ++c) {
+          for (int j : grid[r * grid_cols + c]) {
+            const cv::Point2f& pt = current.keypoints[j].pt;
+            const double du = pt.x - u, dv = pt.y - v;
+            if (du * du + dv * dv > radius * radius) continue;
+            const int distance = cv::hal::normHamming(d, current.descriptors.ptr<uchar>(j), cols);
+            if (distance < best_distance) {
+              second_distance = best_distance;
+              best_distance = distance;
+              best = j;
+            } else if (distance < second_distance) {
+              second_distance = distance;
+            }
+          }
+        }
+      }
+      accept(static_cast<int>(i), best, best_distance, second_distance);
+    }
+  }
+  for (size_t j = 0; j < owner.size(); ++j) {
+    if (owner[j] < 0) continue;
+    object.push_back(keyframe_.points_C[owner[j]]);
+    image.push_back(current.keypoints[j].pt);
+  }
+}
+
+void StereoVo::ResetMotion() {
+  last_T_Ckf_C_.setIdentity();
+  motion_.setIdentity();
 }
 
 VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
@@ -155,6 +189,7 @@ VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
   StereoPoints current = Triangulate(frame);
   result.features = static_cast<int>(current.points_C.size());
   const auto make_keyframe = [&](const std::string& why) {
+    ResetMotion();
     if (result.features < options_.min_inliers) {
       result.status = VoStatus::kFailed;
       result.message = why + "; only " + std::to_string(result.features) +
@@ -170,37 +205,39 @@ VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
   };
   if (keyframe_.points_C.empty()) return make_keyframe("no keyframe");
 
-  // keyframe 3D points against current 2D keypoints
-  cv::BFMatcher matcher(cv::NORM_HAMMING);
-  std::vector<std::vector<cv::DMatch>> knn;
-  if (!current.descriptors.empty())
-    matcher.knnMatch(keyframe_.descriptors, current.descriptors, knn, 2);
-  std::vector<cv::Point3f> object;
-  std::vector<cv::Point2f> image;
-  for (const auto& m : knn) {
-    if (m.empty() || m[0].distance > options_.max_hamming) continue;
-    if (m.size() > 1 && m[0].distance > options_.ratio * m[1].distance) continue;
-    object.push_back(keyframe_.points_C[m[0].queryIdx]);
-    image.push_back(current.keypoints[m[0].trainIdx].pt);
-  }
-  if (static_cast<int>(object.size()) < options_.min_inliers) {
-    return make_keyframe("lost the keyframe: " + std::to_string(object.size()) + " matches");
-  }
-
   const auto& K = frame.intrinsics;
   const cv::Matx33d camera(K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1);
+  std::vector<cv::Point3f> object;
+  std::vector<cv::Point2f> image;
   cv::Mat rvec, tvec;
   std::vector<int> inliers;
-  const bool found = cv::solvePnPRansac(object, image, camera, cv::noArray(), rvec, tvec, false,
-                                        200, static_cast<float>(options_.reprojection_error), 0.999,
-                                        inliers, cv::SOLVEPNP_EPNP);
-  result.inliers = static_cast<int>(inliers.size());
-  if (!found || result.inliers < options_.min_inliers) {
-    return make_keyframe("pnp failed: " + std::to_string(result.inliers) + " inliers");
+  const auto solve = [&]() {
+    inliers.clear();
+    if (static_cast<int>(object.size()) < options_.min_inliers) return false;
+    const bool found = cv::solvePnPRansac(
+        object, image, camera, cv::noArray(), rvec, tvec, false, options_.ransac_iterations,
+        static_cast<float>(options_.reprojection_error), 0.999, inliers, cv::SOLVEPNP_EPNP);
+    return found && static_cast<int>(inliers.size()) >= options_.min_inliers;
+  };
+  // guided by the constant-velocity prediction first, brute force if that loses the keyframe
+  const Eigen::Isometry3d T_C_Ckf_predicted = (last_T_Ckf_C_ * motion_).inverse();
+  Match(current, K, &T_C_Ckf_predicted, object, image);
+  if (!solve()) {
+    Match(current, K, nullptr, object, image);
+    if (static_cast<int>(object.size()) < options_.min_inliers) {
+      return make_keyframe("lost the keyframe: " + std::to_string(object.size()) + " matches");
+    }
+    if (!solve()) {
+      result.inliers = static_cast<int>(inliers.size());
+      return make_keyframe("pnp failed: " + std::to_string(result.inliers) + " inliers");
+    }
   }
+  result.inliers = static_cast<int>(inliers.size());
   // refine on the inliers (levenberg-marquardt), then the first-order covariance
   std::vector<cv::Point3f> object_in;
   std::vector<cv::Point2f> image_in;
+  object_in.reserve(inliers.size());
+  image_in.reserve(inliers.size());
   for (int i : inliers) {
     object_in.push_back(object[i]);
     image_in.push_back(image[i]);
@@ -236,12 +273,15 @@ VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
   result.keyframe_id = keyframe_id_;
   result.status = VoStatus::kTracking;
 
+  motion_ = last_T_Ckf_C_.inverse() * result.T_Ckf_C;
+  last_T_Ckf_C_ = result.T_Ckf_C;
   const bool few = result.inliers < options_.keyframe_inlier_ratio * keyframe_.points_C.size();
   const bool far = result.T_Ckf_C.translation().norm() > options_.keyframe_distance;
   if (few || far) {
     // the next frames track against this one
     keyframe_ = std::move(current);
     result.became_keyframe = ++keyframe_id_;
+    last_T_Ckf_C_.setIdentity();
   }
   return result;
 }

@@ -11,23 +11,33 @@
 namespace lander::estimation {
 
 // stereo visual odometry against a keyframe, standing in for ORB-SLAM2's tracking thread:
-// ORB features, 3D points from the rectified pair, matching to the keyframe, PnP with RANSAC.
+// ORB features in the left image, their 3D points by a patch search along the row of the
+// rectified right image, matching to the keyframe guided by a constant-velocity prediction,
+// PnP with RANSAC. speed (Estimation/StereoVo/640x480): ORB is about two thirds of a frame.
 struct StereoVoOptions {
-  int max_features = 1000;  // ORB keypoints per image
+  int max_features = 800;   // ORB keypoints in the left image
   int fast_threshold = 12;  // ORB's FAST corner threshold
   // ORB pyramid levels (scale 1.2 each); a downward camera at survey height sees little scale
   // change between frames, so a short pyramid is enough and much faster than ORB's 8
-  int pyramid_levels = 4;
-  int max_hamming = 64;             // largest descriptor distance of a match (of 256 bits)
-  double ratio = 0.8;               // Lowe's ratio test between the best and second match
-  double max_row_difference = 1.5;  // px, a stereo match lies on the same row of the rectified pair
-  double min_disparity = 1.0;       // px; the farthest usable point is f B / min_disparity
-  double max_depth = 20.0;          // m, the camera's d_max
-  int min_inliers = 25;             // fewer PnP inliers is a failure: no pose is reported
+  int pyramid_levels = 2;
+  int max_hamming = 64;  // largest descriptor distance of a match (of 256 bits)
+  double ratio = 0.8;    // Lowe's ratio test between the best and second match
+  // stereo: each left keypoint is searched along its row of the right image (the pair is
+  // rectified) by patch difference, instead of detecting and describing the right image too
+  double min_disparity = 1.0;      // px; the farthest usable point is f B / min_disparity
+  int max_disparity = 64;          // px; the nearest usable point is f B / max_disparity
+  double stereo_uniqueness = 0.9;  // best patch cost below this share of the next distinct one
+  double max_depth = 20.0;         // m, the camera's d_max
+  // keyframe matching: the keyframe's points are projected with the constant-velocity
+  // prediction of the pose and matched to keypoints within this radius; brute force when that
+  // finds too few
+  double search_radius = 20.0;  // px
+  int min_inliers = 25;         // fewer PnP inliers is a failure: no pose is reported
   // a new keyframe is taken when the inliers fall below this share of the keyframe's points
   double keyframe_inlier_ratio = 0.4;
   double keyframe_distance = 2.0;   // m, or when the camera moved this far from the keyframe
   double reprojection_error = 2.0;  // px, RANSAC inlier threshold
+  int ransac_iterations = 100;      // most RANSAC hypotheses (it stops early at 99.9% confidence)
   double pixel_sigma = 0.7;         // px, image noise assumed for the pose covariance
 
   std::string Validate() const;
@@ -68,11 +78,21 @@ class StereoVo {
     std::vector<cv::Point3f> points_C;    // triangulated, in the left camera frame
   };
   StereoPoints Triangulate(const msgs::StereoFrame& frame) const;
+  // keyframe points (3D) against current keypoints (2D): guided by projecting the points with
+  // T_C_Ckf when given, else brute force
+  void Match(const StereoPoints& current, const msgs::CameraIntrinsics& K,
+             const Eigen::Isometry3d* T_C_Ckf, std::vector<cv::Point3f>& object,
+             std::vector<cv::Point2f>& image) const;
+  void ResetMotion();
 
   StereoVoOptions options_;
   cv::Ptr<cv::Feature2D> orb_;
   StereoPoints keyframe_;
   int keyframe_id_ = -1;
+  // the constant-velocity model of the keyframe matching: the last frame's pose in the
+  // keyframe and the motion from the frame before it (T_Cprev_C)
+  Eigen::Isometry3d last_T_Ckf_C_ = Eigen::Isometry3d::Identity();
+  Eigen::Isometry3d motion_ = Eigen::Isometry3d::Identity();
 };
 
 }  // namespace lander::estimation

@@ -53,10 +53,13 @@ int OccupancyMap::Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& K,
     }
   }
   const Eigen::Vector3d origin = T_W_C.translation();
-  // points beyond max_range mark free space up to max_range and no obstacle (octomap's maxrange)
+  // points beyond max_range mark free space up to max_range and no obstacle (octomap's maxrange).
+  // rays go to the exact points, not to their leaf centres (discretize): a ray to the centre of
+  // a leaf it hit on a grazing side face cuts through the solid behind that face and frees
+  // leaves inside it (seen on a car body in the survey test)
   tree_->insertPointCloud(cloud, octomap::point3d(origin.x(), origin.y(), origin.z()),
                           options_.max_range,
-                          /*lazy_eval=*/false, /*discretize=*/true);
+                          /*lazy_eval=*/false, /*discretize=*/false);
   return static_cast<int>(cloud.size());
 }
 

@@ -17,6 +17,10 @@ struct SafetyGrid {
   double resolution = 0.1;                             // m per cell
   cv::Mat safe;  // CV_8U, rows along +y_W, cols along +x_W; non-zero where a point is safe
   cv::Mat seen;  // CV_8U, same size; non-zero where the camera saw the ground; empty = all seen
+  // false: a safe cell is one safe point, and a site needs its whole footprint of safe cells.
+  // true: a safe cell already means the vehicle's footprint centred there is safe (the worlds
+  // module fits its plane over the footprint), so a site needs only its own cell safe
+  bool safe_is_footprint = false;
 
   std::string Validate() const;
 };
@@ -32,7 +36,10 @@ struct SiteEvaluation {
 
 // precision = fraction of final sites whose footprint (a disc of footprint_radius) is safe;
 // recall = fraction of safe regions at least one footprint across, inside the area seen, that
-// hold a site (regions: connected components of the seen-and-safe cells eroded by the footprint)
+// hold a site. regions are connected components of the seen cells where a footprint is safe:
+// the safe cells eroded by the footprint, or, when safe_is_footprint, the safe cells themselves,
+// keeping those of at least a footprint's area (smaller ones are slivers the vehicle fits into
+// with no margin at all)
 SiteEvaluation EvaluateSites(const std::vector<LandingSite>& sites, const SafetyGrid& truth,
                              double footprint_radius);
 

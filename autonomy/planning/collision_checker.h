@@ -19,8 +19,10 @@ struct CollisionOptions {
   bool unknown_is_free = true;
   double goal_region_radius = 2.0;  // m, about the hover point, where unknown cells always block
   // m, the descent column ignores cells whose top is at most this far above the site: the
-  // ground the vehicle lands on (the 0.5 m OctoMap quantises the surface by up to one cell)
-  double ground_tolerance = 0.5;
+  // ground the vehicle lands on. the 0.5 m OctoMap quantises the surface by up to one cell, and
+  // the site's height and the mapped points differ by depth noise: a site 3 cm below a cell
+  // boundary whose points reach just above it has that cell's top 0.53 m above the site
+  double ground_tolerance = 0.6;
   double motion_resolution = 0.1;  // m, spacing of the state checks along a straight motion
 
   std::string Validate() const;

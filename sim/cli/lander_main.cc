@@ -5,6 +5,9 @@
 
 #include "sim/cli/detect_command.h"
 #include "sim/cli/fly_command.h"
+#include "sim/cli/mc_command.h"
+#include "sim/cli/run_command.h"
+#include "sim/cli/validate_command.h"
 #include "sim/cli/world_command.h"
 #include "sim/mujoco_model.h"
 
@@ -14,9 +17,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   namespace cli = lander::sim::cli;
   const cli::Command commands[] = {
-      cli::AddFlyCommand(app),
-      cli::AddDetectCommand(app),
-      cli::AddWorldCommand(app),
+      cli::AddFlyCommand(app), cli::AddDetectCommand(app), cli::AddWorldCommand(app),
+      cli::AddRunCommand(app), cli::AddMcCommand(app),     cli::AddValidateCommand(app),
   };
 
   try {

@@ -1,6 +1,7 @@
 lander_add_test(estimation_test LABEL estimation
   SOURCES
     eskf_test.cc
+    row_match_test.cc
     state_estimator_test.cc
     stereo_vo_test.cc
   DEPS lander::estimation lander::sim_sensors)

@@ -9,7 +9,7 @@
 namespace lander::estimation {
 namespace {
 
-// one IMU propagation of the 16-state filter
+// one IMU propagation of the 22-state filter (16 states and the 6 of the keyframe clone)
 void BM_EkfImu(benchmark::State& state) {
   Eskf eskf{EskfOptions{}};
   eskf.Initialize(0.0, Eigen::Vector3d(0, 0, 10), Eigen::Vector3d::Zero(),
@@ -25,7 +25,8 @@ void BM_EkfImu(benchmark::State& state) {
 }
 BENCHMARK(BM_EkfImu)->Name("Estimation/EkfImu");
 
-// one VO frame over textured ground 10 m below: ORB on both views, stereo matching, PnP
+// one VO frame over textured ground 10 m below: ORB on the left view, stereo search along the
+// rows of the right one, guided matching to the keyframe, PnP
 void BM_StereoVo(benchmark::State& state) {
   msgs::StereoFrame a, b;
   a.intrinsics.width = 640;

@@ -35,6 +35,32 @@ TEST(StateEstimator, OptionsValidationNamesTheNestedField) {
   EXPECT_NE(o.Validate().find("vo_covariance_scale"), std::string::npos);
 }
 
+// a VO pose is fused only against the keyframe the filter cloned: one relative to a keyframe
+// taken before (e.g. while VO ran ahead of the alignment) is dropped, not fused against the
+// wrong clone
+TEST(StateEstimator, FusesVoPosesOnlyAgainstTheClonedKeyframe) {
+  StateEstimator estimator(StateEstimatorOptions{}, Eigen::Vector3d::Zero());
+  estimator.Initialize(0.0, Eigen::Vector3d(0, 0, 10), Eigen::Vector3d::Zero(),
+                       Eigen::Quaterniond::Identity());
+  const Eigen::Isometry3d T_B_C = DownwardCameraOnBody();
+  VoResult keyframe;
+  keyframe.status = VoStatus::kNewKeyframe;
+  keyframe.keyframe_id = 4;
+  estimator.OnVo(0.05, keyframe, T_B_C);
+  // keyframe 3 was never cloned
+  VoResult tracking;
+  tracking.status = VoStatus::kTracking;
+  tracking.keyframe_id = 3;
+  tracking.covariance = 1e-4 * Eigen::Matrix<double, 6, 6>::Identity();
+  estimator.OnVo(0.10, tracking, T_B_C);
+  EXPECT_EQ(estimator.filter().pose_counts().fused, 0);
+  EXPECT_EQ(estimator.filter().pose_counts().rejected, 0);
+  tracking.keyframe_id = 4;
+  estimator.OnVo(0.15, tracking, T_B_C);
+  EXPECT_EQ(estimator.filter().pose_counts().fused, 1);
+  EXPECT_EQ(estimator.health().last_vo_fused, 0.15);
+}
+
 // without GPS, the IMU with VO and the barometer carry the estimate: over the synthetic flight
 // above textured ground the position drifts by less than 2% of the distance flown. the filter
 // starts from the flight's initial state, as a scenario that starts in the air does.

@@ -34,6 +34,12 @@ TEST(StereoVo, OptionsValidation) {
   o = StereoVoOptions{};
   o.ratio = 0.0;
   EXPECT_NE(o.Validate().find("ratio"), std::string::npos);
+  o = StereoVoOptions{};
+  o.max_disparity = 300;
+  EXPECT_NE(o.Validate().find("max_disparity"), std::string::npos);
+  o = StereoVoOptions{};
+  o.search_radius = -1.0;
+  EXPECT_NE(o.Validate().find("search_radius"), std::string::npos);
 }
 
 // a 10 m flight at 10 m altitude (twice the paper's 0.5 m/s survey speed at 20 Hz): chaining the

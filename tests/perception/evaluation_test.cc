@@ -58,5 +58,30 @@ TEST(Evaluation, RegionsNarrowerThanTheFootprintDoNotCount) {
   EXPECT_THROW(EvaluateSites({}, g, 0.5), std::invalid_argument);
 }
 
+// ground truth whose safe cells already account for the footprint (the worlds module's)
+TEST(Evaluation, FootprintSafeCellsAreNotErodedAgain) {
+  SafetyGrid g = TwoSafeSquares();
+  g.safe_is_footprint = true;
+  // 2.9 m lies inside the first square: safe here, though its footprint leaves the square
+  const SiteEvaluation e =
+      EvaluateSites({SiteAt(1.5, 1.5), SiteAt(2.9, 1.5), SiteAt(4.5, 4.5)}, g, 0.5);
+  EXPECT_EQ(e.safe_sites, 2);
+  EXPECT_NEAR(e.precision, 2.0 / 3.0, 1e-12);
+  EXPECT_EQ(e.safe_regions, 2);
+  EXPECT_DOUBLE_EQ(e.recall, 0.5);
+}
+
+TEST(Evaluation, FootprintSafeRegionsSmallerThanAFootprintDoNotCount) {
+  SafetyGrid g;
+  g.safe_is_footprint = true;
+  g.safe = cv::Mat::zeros(100, 100, CV_8U);
+  g.safe(cv::Rect(0, 0, 100, 5)).setTo(255);  // 5 m^2 of centres: the vehicle fits all along
+  g.safe(cv::Rect(50, 50, 5, 5)).setTo(255);  // 0.25 m^2: less than a 0.5 m footprint's area
+  const SiteEvaluation e = EvaluateSites({SiteAt(5.22, 5.22)}, g, 0.5);
+  EXPECT_EQ(e.safe_regions, 1);
+  EXPECT_EQ(e.safe_sites, 1);  // the site itself is on a safe centre
+  EXPECT_DOUBLE_EQ(e.recall, 0.0);
+}
+
 }  // namespace
 }  // namespace lander::perception

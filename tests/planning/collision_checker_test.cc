@@ -99,6 +99,20 @@ TEST(CollisionChecker, DescentColumnSeesAPostBesideTheSite) {
   }
 }
 
+// the site's height comes from depth, a few cm off the mapped surface; a surface just above
+// a cell boundary fills the cell above it, whose top is then more than a cell above the site
+TEST(CollisionChecker, DescentColumnIgnoresTheGroundCellAboveABoundary) {
+  const std::vector<Box> ground = {{{-10, -10, -1}, {10, 10, 0.05}}};
+  const Eigen::Vector3d site(0.25, 0.25, -0.03), hover = site + Eigen::Vector3d(0, 0, 2);
+  const octomap::OcTree tree = BuildScene(ground, {-6, -6, -2}, {6, 6, 6});
+  CollisionChecker checker(
+      std::make_shared<OccupancyGrid>(tree, Eigen::Vector3d(-5, -5, -2), Eigen::Vector3d(5, 5, 5)),
+      CollisionOptions{});
+  checker.SetGoal(hover, site);
+  const DescentCheck check = checker.CheckDescent();
+  EXPECT_TRUE(check.clear) << check.message;
+}
+
 TEST(CollisionChecker, DescentColumnRejectsUnknownSpace) {
   const octomap::OcTree tree =
       BuildScene({{{-10, -10, -1}, {10, 10, 0}}}, {-6, -6, -2}, {6, 6, 1.5});

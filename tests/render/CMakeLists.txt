@@ -14,6 +14,7 @@ lander_add_test(render_test LABEL render
     stereo_depth_test.cc
     stereo_matcher_test.cc
     stereo_rig_test.cc
+    subpixel_refiner_test.cc
   DEPS lander_render_test_scenes lander::worlds)
 
 target_sources(lander_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/render_bench.cc)

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+
+#include "autonomy/mission/energy_model.h"
+
+namespace lander::mission {
+
+// what the mission does when the survey path ends before any landing signal
+enum class SurveyEndAction {
+  kHold,        // hover at the end of the path, detection and mapping running, until a signal
+  kLandAtBest,  // land at the best-scored site (trigger kSurveyComplete)
+};
+
+struct MissionOptions {
+  // take off
+  double takeoff_altitude = 3.0;    // m above launch, end of the vertical climb
+  double climb_speed = 1.0;         // m/s, of the takeoff climb and of every vertical leg
+  double arrival_tolerance = 0.5;   // m, how near a leg's end counts as arrived
+  double alignment_timeout = 30.0;  // s from the first Step to wait for alignment, then kFailed
+
+  // survey: a lawn-mower (boustrophedon) path over the rectangle, lanes along x_W
+  Eigen::Vector2d survey_min_W = Eigen::Vector2d(-10.0, -10.0);  // m, south-west corner
+  Eigen::Vector2d survey_max_W = Eigen::Vector2d(10.0, 10.0);    // m, north-east corner
+  double survey_altitude = 10.0;                                 // m above launch
+  double survey_speed = 0.5;      // m/s along the lanes, the paper's lawn-mower speed
+  double lane_spacing = 5.0;      // m between lanes
+  double transit_speed = 1.0;     // m/s, to the survey start and back to launch
+  double max_acceleration = 0.5;  // m/s^2, of the survey and transit references' speed profile
+  SurveyEndAction survey_end = SurveyEndAction::kHold;
+
+  // the straight-line return to launch, flown when the planner finds no way back
+  double descent_speed = 0.5;      // m/s, of its vertical descent onto the launch point
+  double touchdown_height = 0.25;  // m, body origin above the ground where its descent ends
+
+  // landing signals
+  double low_battery_threshold = 0.3;  // state of charge (0..1) below which the vehicle lands
+  double comms_loss_timeout = 5.0;     // s with the link down before the comms-loss landing
+  Eigen::Vector3d remote_station_W = Eigen::Vector3d::Zero();  // m, the operator's station
+
+  // site choice and planning
+  int max_site_attempts = 5;  // plans tried (over all sites) before giving up on sites
+  EnergyModelOptions energy;  // the low-battery ranking
+
+  // unhealthy estimate
+  double unhealthy_hover_time = 3.0;  // s of hover once the estimate goes unhealthy
+  // m, horizontal: sites farther than this are out of reach on a dead-reckoned estimate
+  double unhealthy_max_distance = 10.0;
+
+  std::string Validate() const;  // "" or "survey_speed = -1: must be > 0"
+};
+
+}  // namespace lander::mission

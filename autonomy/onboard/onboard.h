@@ -1,0 +1,131 @@
+#pragma once
+
+#include <Eigen/Core>
+#include <deque>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "autonomy/control/position_controller.h"
+#include "autonomy/estimation/state_estimator.h"
+#include "autonomy/mapping/occupancy_map.h"
+#include "autonomy/mapping/tsdf_map.h"
+#include "autonomy/mission/mission.h"
+#include "autonomy/msgs/attitude_thrust_setpoint.h"
+#include "autonomy/msgs/baro_sample.h"
+#include "autonomy/msgs/battery_status.h"
+#include "autonomy/msgs/gps_fix.h"
+#include "autonomy/msgs/imu_sample.h"
+#include "autonomy/msgs/link_status.h"
+#include "autonomy/msgs/state_estimate.h"
+#include "autonomy/msgs/stereo_frame.h"
+#include "autonomy/onboard/onboard_options.h"
+#include "autonomy/perception/site_pipeline.h"
+
+namespace lander::onboard {
+
+// what the vehicle would radio down, refreshed by every Update
+struct Telemetry {
+  double t = 0.0;  // s, sim time of the last Update
+  msgs::StateEstimate estimate;
+  bool estimator_aligned = false;
+  mission::MissionState state = mission::MissionState::kIdle;
+  mission::LandingTrigger trigger = mission::LandingTrigger::kNone;
+  std::vector<perception::LandingSite> sites;  // the current sparse sites
+  std::optional<int> chosen_site_id;           // nullopt until chosen (and for return to launch)
+  Eigen::Vector3d chosen_site_W = Eigen::Vector3d::Constant(
+      std::numeric_limits<double>::quiet_NaN());  // m, the landing target; NaN until chosen
+  double touchdown_time = std::numeric_limits<double>::quiet_NaN();  // s, NaN until landed
+  control::ControlMode control_mode = control::ControlMode::kIdle;
+  control::ControlStatus control_status = control::ControlStatus::kOk;
+  msgs::AttitudeThrustSetpoint setpoint;  // the last one returned
+  double state_of_charge = 1.0;           // of the last battery report
+  bool link_connected = true;             // of the last link report
+  int frames = 0;                         // stereo frames received
+  int detector_calls = 0;
+  int map_insertions = 0;
+  int mesh_integrations = 0;
+};
+
+// the detector frame that chose the landing site, kept for the paper's figure 5
+struct ChoosingFrame {
+  perception::PipelineResult result;  // layers only with perception.{paper,px4}.keep_layers
+  cv::Mat depth;                      // the depth image the detector saw (CV_32F, m)
+  cv::Mat left;                       // the left image
+  msgs::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();  // estimated camera pose
+  double t = 0.0;                                           // s, capture time
+  int frame = 0;  // the detector frame number (LandingSite::frame refers to it)
+};
+
+// per detector call timing (wall and thread CPU, ms), in call order
+struct DetectorTiming {
+  std::vector<double> wall_ms;
+  std::vector<double> cpu_ms;
+  double MedianWallMs() const;  // NaN without calls
+  double MedianCpuMs() const;
+};
+
+// the whole on-board stack: sensor messages in, setpoints and telemetry out. it owns the
+// estimator, the site pipeline, the OctoMap, the planner (through the mission) and the
+// position controller.
+class Onboard {
+ public:
+  // start_p_W: the launch point where the feet rest (m, as sim::StartPose::p_W); the body
+  // origin the estimator aligns at lies control.landing.gear_height above it.
+  // throws std::invalid_argument on invalid options
+  Onboard(const OnboardOptions& options, const Eigen::Vector3d& start_p_W);
+
+  void OnImu(const msgs::ImuSample& imu);
+  void OnGps(const msgs::GpsFix& fix);
+  void OnBaro(const msgs::BaroSample& baro);
+  void OnBattery(const msgs::BatteryStatus& battery);
+  void OnLink(const msgs::LinkStatus& link);
+  // VO always; detection and mapping at their rates (frame.depth is the depth image)
+  void OnStereo(const msgs::StereoFrame& frame);
+  void OnOperator(const mission::OperatorCommand& command);  // the planned landing signal
+
+  // one cycle at sim time t (s), at the setpoint rate (50 Hz): mission, then controller
+  msgs::AttitudeThrustSetpoint Update(double t);
+
+  const Telemetry& telemetry() const { return telemetry_; }
+  const std::vector<mission::DecisionLogEntry>& decisions() const { return mission_.decisions(); }
+  const mission::Mission& mission() const { return mission_; }
+  // the detector frame that chose the site; nullopt until a site is chosen
+  const std::optional<ChoosingFrame>& choosing_frame() const { return choosing_frame_; }
+  const mapping::OccupancyMap& occupancy_map() const { return map_; }
+  const octomap::OcTree& octree() const { return map_.tree(); }
+  // the operator's TSDF mesh (empty when options.build_mesh is off); ExtractMesh() for the .glb
+  const mapping::TsdfMap& mesh() const { return mesh_; }
+  const estimation::StateEstimator& estimator() const { return estimator_; }
+  const perception::SitePipeline& pipeline() const { return pipeline_; }
+  const control::PositionController& controller() const { return controller_; }
+  const DetectorTiming& detector_timing() const { return detector_timing_; }
+  const OnboardOptions& options() const { return options_; }
+
+ private:
+  void KeepFrame(ChoosingFrame frame);
+  void PickChoosingFrame();
+
+  OnboardOptions options_;
+  Eigen::Vector3d start_p_W_;
+  estimation::StateEstimator estimator_;
+  perception::SitePipeline pipeline_;
+  mapping::OccupancyMap map_;
+  mapping::TsdfMap mesh_;
+  control::PositionController controller_;
+  mission::Mission mission_;
+
+  Telemetry telemetry_;
+  DetectorTiming detector_timing_;
+  std::vector<perception::LandingSite> sites_;
+  double last_detection_t_ = -std::numeric_limits<double>::infinity();
+  double last_mapping_t_ = -std::numeric_limits<double>::infinity();
+  double last_mesh_t_ = -std::numeric_limits<double>::infinity();
+  int detector_frame_ = 0;
+  std::deque<ChoosingFrame> recent_frames_;
+  std::optional<ChoosingFrame> choosing_frame_;
+  std::optional<int> choosing_site_id_;
+};
+
+}  // namespace lander::onboard

@@ -1,0 +1,44 @@
+#include "autonomy/onboard/onboard_options.h"
+
+#include "autonomy/core/validation.h"
+
+namespace lander::onboard {
+
+std::string FrameRates::Validate() const {
+  if (!IsNonNegative(detection_rate)) {
+    return FieldError("detection_rate", detection_rate, "must be >= 0 (0: every frame)");
+  }
+  if (!IsNonNegative(mapping_rate)) {
+    return FieldError("mapping_rate", mapping_rate, "must be >= 0 (0: every frame)");
+  }
+  if (!IsNonNegative(mesh_rate)) {
+    return FieldError("mesh_rate", mesh_rate, "must be >= 0 (0: every frame)");
+  }
+  if (!IsNonNegative(min_detection_height)) {
+    return FieldError("min_detection_height", min_detection_height, "must be >= 0");
+  }
+  return "";
+}
+
+std::string ArtifactOptions::Validate() const {
+  if (frames_kept < 1) return FieldError("frames_kept", frames_kept, "must be >= 1");
+  return "";
+}
+
+std::string OnboardOptions::Validate() const {
+  if (std::string e = Nested("estimation", estimation.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("perception", perception.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("octomap", octomap.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("rates", rates.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("mesh", mesh.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("planning", planning.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("control", control.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("mission", mission.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("artifacts", artifacts.Validate()); !e.empty()) return e;
+  if (!IsPositive(footprint_radius)) {
+    return FieldError("footprint_radius", footprint_radius, "must be > 0");
+  }
+  return "";
+}
+
+}  // namespace lander::onboard

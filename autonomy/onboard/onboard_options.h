@@ -1,0 +1,53 @@
+#pragma once
+
+#include <string>
+
+#include "autonomy/control/controller_options.h"
+#include "autonomy/estimation/state_estimator.h"
+#include "autonomy/mapping/occupancy_map.h"
+#include "autonomy/mapping/tsdf_map.h"
+#include "autonomy/mission/mission_options.h"
+#include "autonomy/perception/presets.h"
+#include "autonomy/planning/landing_planner.h"
+
+namespace lander::onboard {
+
+// how often the expensive consumers of a stereo frame run (each frame still goes to the VO)
+struct FrameRates {
+  double detection_rate = 2.0;  // Hz, landing-site detector calls (0: every frame)
+  double mapping_rate = 2.0;    // Hz, OctoMap insertions (0: every frame)
+  // the detector runs only in these states' flight: survey and waiting for a site (the
+  // vehicle's pose is good and it is high enough to see the ground)
+  double min_detection_height = 1.0;  // m above launch; lower frames are not detected
+  double mesh_rate = 1.0;             // Hz, TSDF mesh integrations (0: every frame)
+  std::string Validate() const;
+};
+
+// what the run's artifacts keep (the paper's figure 5: the frame that chose the site)
+struct ArtifactOptions {
+  // detector frames kept in memory (with images and layers) to find the one that saw the
+  // chosen site; each is a few MB at 640x480
+  int frames_kept = 6;
+  // keep the detector's costmaps of each frame (turns on the chosen detector's keep_layers)
+  bool keep_layers = true;
+  std::string Validate() const;
+};
+
+struct OnboardOptions {
+  estimation::StateEstimatorOptions estimation;
+  perception::PerceptionOptions perception;  // the "sim" preset by default
+  mapping::OccupancyMapOptions octomap;
+  FrameRates rates;
+  planning::LandingPlannerOptions planning;
+  control::ControllerOptions control;
+  mission::MissionOptions mission;
+  ArtifactOptions artifacts;
+  double footprint_radius = 0.5;  // m, the vehicle's radius for the detector
+  // the operator's mesh (TSDF at 0.1 m, paper section III-C), fused at rates.mesh_rate
+  bool build_mesh = true;
+  mapping::TsdfMapOptions mesh;
+
+  std::string Validate() const;  // "" or the first error with its path, "mission.x = ..."
+};
+
+}  // namespace lander::onboard

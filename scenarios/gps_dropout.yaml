@@ -1,0 +1,45 @@
+# GPS drops out for half a minute in the middle of the survey: the estimate rides on visual
+# odometry and the barometer, then the operator's planned landing signal comes
+name: gps_dropout
+description: collapsed block, a 30 s GPS dropout during the survey, planned landing
+seed: 5
+
+world:
+  preset: collapsed_block
+  seed: 5
+  # 30 m x 30 m around a 10 m survey, ground mesh at 0.2 m: software rendering's cost
+  # grows with the ground's triangles (60 m at 0.1 m renders 4x slower, lander run's timing.stages_s)
+  size_x: 30
+  size_y: 30
+  ground_cell: 0.2
+
+depth:
+  mode: gt
+  render:  # the depth sensor's views: no shadows, reflections or sky (cheaper, and they match)
+    shadows: false
+    reflections: false
+    skybox: false
+detector: paper
+
+faults:
+  gps_dropouts:
+    - [30, 60]
+
+mission:
+  survey:
+    min: [-5, -5]
+    max: [5, 5]
+    altitude: 10
+    lane_spacing: 5
+  trigger:
+    kind: planned
+    time: 70
+    point: [3, -3, 0]
+
+success:
+  time_limit: 240
+
+randomize:
+  world_seed: true
+  start_yaw_deg: 180
+  fault_time: 10

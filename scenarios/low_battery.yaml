@@ -1,0 +1,45 @@
+# a nearly empty pack: the charge falls below the threshold during the survey and the vehicle
+# lands at the site cheapest to reach by the energy estimate
+name: low_battery
+description: collapsed block, the battery runs low during the survey
+seed: 3
+
+world:
+  preset: collapsed_block
+  seed: 3
+  # 30 m x 30 m around a 10 m survey, ground mesh at 0.2 m: software rendering's cost
+  # grows with the ground's triangles (60 m at 0.1 m renders 4x slower, lander run's timing.stages_s)
+  size_x: 30
+  size_y: 30
+  ground_cell: 0.2
+
+depth:
+  mode: gt
+  render:  # the depth sensor's views: no shadows, reflections or sky (cheaper, and they match)
+    shadows: false
+    reflections: false
+    skybox: false
+detector: paper
+
+sensors:
+  battery:
+    capacity: 99.9
+    initial_charge: 0.34
+
+mission:
+  survey:
+    min: [-5, -5]
+    max: [5, 5]
+    altitude: 10
+    lane_spacing: 5
+  trigger:
+    kind: low_battery
+    threshold: 0.30
+
+success:
+  time_limit: 240
+
+randomize:
+  world_seed: true
+  start_yaw_deg: 180
+  initial_charge: [0.33, 0.35]

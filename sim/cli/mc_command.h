@@ -1,0 +1,11 @@
+#pragma once
+
+#include "sim/cli/command.h"
+
+namespace lander::sim::cli {
+
+// registers `lander mc`: Monte Carlo batches of `lander run` episodes (one process each) with
+// statistics, plots and an HTML report, and `lander mc merge` for sharded batches
+Command AddMcCommand(CLI::App& app);
+
+}  // namespace lander::sim::cli

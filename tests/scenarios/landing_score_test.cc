@@ -1,0 +1,243 @@
+// landing scoring against analytic ground truth: planes of known slope, scripted contacts.
+#include "sim/run/landing_score.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "sim/run/landing_monitor.h"
+
+namespace lander::run {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// a 20 m x 20 m plane z = tan(slope) x centred on the origin, 0.05 m cells
+worlds::GroundTruth Plane(double slope_deg) {
+  worlds::MapFrame frame;
+  frame.x_min = -10.0;
+  frame.y_max = 10.0;
+  frame.cell = 0.05;
+  frame.rows = frame.cols = 400;
+  cv::Mat height(frame.rows, frame.cols, CV_32F);
+  for (int r = 0; r < frame.rows; ++r)
+    for (int c = 0; c < frame.cols; ++c)
+      height.at<float>(r, c) =
+          static_cast<float>(std::tan(slope_deg * kDeg) * frame.CellCentre(r, c).x());
+  worlds::GroundTruthOptions options;
+  options.safety.max_slope = 15.0;
+  return worlds::GroundTruth::FromHeightMap(height, frame, options);
+}
+
+// a clean landing at (1, 2) on the site (1, 2)
+LandingObservation GoodLanding() {
+  LandingObservation o;
+  o.chosen_site_W = Eigen::Vector3d(1, 2, 0);
+  o.touched_down = true;
+  o.touchdown_time = 50.0;
+  o.touchdown_p_W = Eigen::Vector3d(1, 2, 0);
+  o.impact_speed = 0.3;
+  o.touchdowns_after_landing = 1;
+  o.motors_off_time = 51.0;
+  o.settled = true;
+  o.settled_p_W = o.touchdown_p_W;
+  o.end_time = 53.0;
+  return o;
+}
+
+TEST(LandingScore, TiltIsTheAngleOfTheBodyAxisFromVertical) {
+  EXPECT_NEAR(TiltDeg(Eigen::Quaterniond::Identity()), 0.0, 1e-9);
+  const Eigen::Quaterniond rolled(Eigen::AngleAxisd(12 * kDeg, Eigen::Vector3d::UnitX()));
+  EXPECT_NEAR(TiltDeg(rolled), 12.0, 1e-9);
+  // yaw does not tilt
+  const Eigen::Quaterniond yawed(Eigen::AngleAxisd(2.0, Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR(TiltDeg(yawed * rolled), 12.0, 1e-9);
+  const Eigen::Quaterniond upside_down(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()));
+  EXPECT_NEAR(TiltDeg(upside_down), 180.0, 1e-9);
+}
+
+TEST(LandingScore, CleanLandingOnFlatGroundSucceeds) {
+  const LandingScore s = ScoreLanding(GoodLanding(), Plane(0.0), SuccessCriteria{});
+  EXPECT_TRUE(s.success) << s.detail;
+  EXPECT_EQ(s.reason, FailureReason::kNone);
+  EXPECT_NEAR(s.slope_deg, 0.0, 1e-3);
+  EXPECT_NEAR(s.tilt_deg, 0.0, 1e-9);
+  EXPECT_NEAR(s.touchdown_error_m, 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(s.impact_speed_mps, 0.3);
+  EXPECT_TRUE(s.site_gt_safe);
+  EXPECT_TRUE(s.touchdown_gt_safe);
+}
+
+TEST(LandingScore, SlopeIsThePlaneFitUnderTheFootprint) {
+  // 10 deg passes the 15 deg limit, 20 deg fails it; the fit recovers the plane's slope
+  const LandingScore gentle = ScoreLanding(GoodLanding(), Plane(10.0), SuccessCriteria{});
+  EXPECT_TRUE(gentle.success) << gentle.detail;
+  EXPECT_NEAR(gentle.slope_deg, 10.0, 0.05);
+  const LandingScore steep = ScoreLanding(GoodLanding(), Plane(20.0), SuccessCriteria{});
+  EXPECT_FALSE(steep.success);
+  EXPECT_EQ(steep.reason, FailureReason::kSlope);
+  EXPECT_NEAR(steep.slope_deg, 20.0, 0.05);
+  EXPECT_FALSE(steep.site_gt_safe);
+}
+
+TEST(LandingScore, SlopeIsTakenWhereTheVehicleCameToRest) {
+  // a plane steep east of x = 5: touching down at x = 1 but sliding to x = 7 is a slope failure
+  worlds::GroundTruth truth = Plane(0.0);
+  cv::Mat height = truth.height().clone();
+  const worlds::MapFrame frame = truth.frame();
+  for (int r = 0; r < frame.rows; ++r)
+    for (int c = 0; c < frame.cols; ++c) {
+      const double x = frame.CellCentre(r, c).x();
+      if (x > 5.0) height.at<float>(r, c) = static_cast<float>(std::tan(30 * kDeg) * (x - 5.0));
+    }
+  truth = worlds::GroundTruth::FromHeightMap(height, frame, truth.options());
+  LandingObservation o = GoodLanding();
+  o.settled_p_W = Eigen::Vector3d(7, 2, 0);
+  const LandingScore s = ScoreLanding(o, truth, SuccessCriteria{});
+  EXPECT_EQ(s.reason, FailureReason::kSlope);
+  EXPECT_NEAR(s.slope_deg, 30.0, 0.1);
+}
+
+TEST(LandingScore, EachCriterionFailsWithItsReason) {
+  const worlds::GroundTruth flat = Plane(0.0);
+  const SuccessCriteria criteria;
+
+  LandingObservation hard = GoodLanding();
+  hard.impact_speed = 1.5;
+  EXPECT_EQ(ScoreLanding(hard, flat, criteria).reason, FailureReason::kHardImpact);
+
+  LandingObservation tilted = GoodLanding();
+  tilted.settled_q_W_B = Eigen::AngleAxisd(25 * kDeg, Eigen::Vector3d::UnitY());
+  const LandingScore tilt = ScoreLanding(tilted, flat, criteria);
+  EXPECT_EQ(tilt.reason, FailureReason::kTilt);
+  EXPECT_NEAR(tilt.tilt_deg, 25.0, 1e-9);
+
+  LandingObservation far = GoodLanding();
+  far.touchdown_p_W = Eigen::Vector3d(1 + 1.2, 2 + 0.5, 0.0);  // 1.3 m away
+  const LandingScore off = ScoreLanding(far, flat, criteria);
+  EXPECT_EQ(off.reason, FailureReason::kOffTarget);
+  EXPECT_NEAR(off.touchdown_error_m, 1.3, 1e-12);
+
+  LandingObservation crashed = GoodLanding();
+  crashed.crash_contact = true;
+  crashed.crash_part = "rotor0";
+  const LandingScore crash = ScoreLanding(crashed, flat, criteria);
+  EXPECT_EQ(crash.reason, FailureReason::kCrash);
+  EXPECT_NE(crash.detail.find("rotor0"), std::string::npos);
+
+  LandingObservation strut = GoodLanding();
+  strut.leg_contact = true;
+  EXPECT_EQ(ScoreLanding(strut, flat, criteria).reason, FailureReason::kNotOnFeet);
+
+  LandingObservation no_site = GoodLanding();
+  no_site.chosen_site_W.reset();
+  EXPECT_EQ(ScoreLanding(no_site, flat, criteria).reason, FailureReason::kNoSite);
+
+  LandingObservation late = GoodLanding();
+  late.motors_off_time = criteria.time_limit_s + 1.0;
+  EXPECT_EQ(ScoreLanding(late, flat, criteria).reason, FailureReason::kTimeout);
+
+  LandingObservation hovering = GoodLanding();
+  hovering.touched_down = false;
+  hovering.settled = false;
+  const LandingScore hover = ScoreLanding(hovering, flat, criteria);
+  EXPECT_EQ(hover.reason, FailureReason::kTimeout);
+  EXPECT_TRUE(std::isnan(hover.slope_deg));
+
+  LandingObservation unsettled = GoodLanding();
+  unsettled.settled = false;
+  EXPECT_EQ(ScoreLanding(unsettled, flat, criteria).reason, FailureReason::kTimeout);
+  LandingObservation running = GoodLanding();
+  running.motors_off_time = std::nan("");
+  running.settled = false;
+  EXPECT_EQ(ScoreLanding(running, flat, criteria).reason, FailureReason::kTimeout);
+
+  // off the mapped surface the slope is unknown, which fails like a steep one
+  LandingObservation outside = GoodLanding();
+  outside.chosen_site_W = outside.touchdown_p_W = outside.settled_p_W = Eigen::Vector3d(50, 0, 0);
+  EXPECT_EQ(ScoreLanding(outside, flat, criteria).reason, FailureReason::kSlope);
+}
+
+TEST(LandingScore, ReasonNamesAreStable) {
+  // result.json and the Monte Carlo tables key on these strings
+  EXPECT_STREQ(ToString(FailureReason::kNone), "none");
+  EXPECT_STREQ(ToString(FailureReason::kCrash), "crash");
+  EXPECT_STREQ(ToString(FailureReason::kTilt), "tilt");
+  EXPECT_STREQ(ToString(FailureReason::kSlope), "slope");
+  EXPECT_STREQ(ToString(FailureReason::kHardImpact), "hard_impact");
+  EXPECT_STREQ(ToString(FailureReason::kOffTarget), "off_target");
+  EXPECT_STREQ(ToString(FailureReason::kNoSite), "no_site");
+  EXPECT_STREQ(ToString(FailureReason::kTimeout), "timeout");
+}
+
+sim::GroundTruth State(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
+  sim::GroundTruth truth;
+  truth.t = t;
+  truth.p_W = p_W;
+  truth.v_W = v_W;
+  return truth;
+}
+
+TEST(LandingMonitor, OnlyTouchdownsAfterTheLandingBeganCount) {
+  constexpr double kGear = 0.25;
+  SuccessCriteria criteria;
+  criteria.settle_time_s = 2.0;
+  LandingMonitor monitor(criteria, kGear);
+  sim::ContactReport contacts;
+  const std::optional<Eigen::Vector3d> site = Eigen::Vector3d(3, 0, 0);
+
+  // a hop at takeoff: the contact monitor counts a touchdown before any landing signal
+  contacts.touchdown_count = 1;
+  monitor.Update(State(1.0, {0, 0, kGear}, {0, 0, -0.2}), contacts, false, false, std::nullopt,
+                 false);
+  EXPECT_FALSE(monitor.observation().touched_down);
+  // the landing signal while airborne, then the touchdown on the site sinking at 0.4 m/s
+  monitor.Update(State(20.0, {3, 0, 5}, {0, 0, 0}), contacts, true, false, site, false);
+  EXPECT_FALSE(monitor.observation().touched_down);
+  contacts.touchdown_count = 2;
+  monitor.Update(State(30.0, {3.1, 0, kGear}, {0, 0.3, -0.4}), contacts, true, false, site, false);
+  const LandingObservation& o = monitor.observation();
+  ASSERT_TRUE(o.touched_down);
+  EXPECT_DOUBLE_EQ(o.touchdown_time, 30.0);
+  EXPECT_NEAR(o.impact_speed, 0.4, 1e-12);
+  EXPECT_NEAR((o.touchdown_p_W - Eigen::Vector3d(3.1, 0, 0)).norm(), 0.0, 1e-12);
+  EXPECT_EQ(o.touchdowns_after_landing, 1);
+  // the motors stop at 31 s; the state is taken 2 s later, and then the monitor is done
+  monitor.Update(State(31.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  EXPECT_DOUBLE_EQ(o.motors_off_time, 31.0);
+  monitor.Update(State(32.9, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  EXPECT_FALSE(monitor.done());
+  monitor.Update(State(33.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  EXPECT_TRUE(monitor.done());
+  EXPECT_TRUE(o.settled);
+  EXPECT_EQ(o.chosen_site_W, site);
+  EXPECT_TRUE(ScoreLanding(o, Plane(0.0), criteria).success);
+}
+
+TEST(LandingMonitor, StandingOnTheGroundAtTheSignalIsNoTouchdown) {
+  LandingMonitor monitor(SuccessCriteria{}, 0.25);
+  sim::ContactReport contacts;  // never airborne: no touchdown counted
+  contacts.foot_in_contact.fill(true);
+  monitor.Update(State(5.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true,
+                 Eigen::Vector3d(0, 0, 0), false);
+  monitor.Update(State(9.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true,
+                 Eigen::Vector3d(0, 0, 0), false);
+  EXPECT_FALSE(monitor.observation().touched_down);
+  EXPECT_FALSE(monitor.done());
+}
+
+TEST(LandingMonitor, ACrashEndsTheWatch) {
+  LandingMonitor monitor(SuccessCriteria{}, 0.25);
+  sim::ContactReport contacts;
+  contacts.ever_crash_contact = true;
+  contacts.first_crash_time = 12.5;
+  contacts.first_crash_part = "arm1";
+  monitor.Update(State(12.5, {0, 0, 3}, {0, 0, 0}), contacts, false, false, std::nullopt, false);
+  EXPECT_TRUE(monitor.done());
+  EXPECT_EQ(monitor.observation().crash_part, "arm1");
+  EXPECT_EQ(ScoreLanding(monitor.observation(), Plane(0), SuccessCriteria{}).reason,
+            FailureReason::kCrash);
+}
+
+}  // namespace
+}  // namespace lander::run

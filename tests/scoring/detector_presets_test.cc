@@ -1,0 +1,101 @@
+// both landing-site detectors over rendered ground-truth depth, scored against the world's
+// ground truth: an analytic world first, then the three presets, whose table this prints.
+// reproduce: ctest -R DetectorPresets -V (label perception)
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "tests/render/test_scene.h"
+#include "tests/scoring/survey.h"
+#include "worlds/generator.h"
+#include "worlds/world_spec.h"
+
+namespace lander::scoring {
+namespace {
+
+void Print(const std::string& world, const SurveyResult& r) {
+  const auto row = [&](const char* detector, const DetectionScore& s) {
+    const perception::SiteEvaluation& e = s.evaluation;
+    std::printf(
+        "  | %-15s | %-5s | %9.3f | %6.3f | %3d sites, %3d safe | %3d of %3d "
+        "regions | seen %4.0f m^2, %4.1f%% safe |\n",
+        world.c_str(), detector, s.precision, s.recall, e.sites, e.safe_sites, e.regions_with_site,
+        e.safe_regions, s.seen_cells * s.cell_area,
+        100.0 * s.seen_safe_cells / std::max(1, s.seen_cells));
+  };
+  row("paper", r.paper);
+  row("px4", r.px4);
+}
+
+// one level 4 x 4 m slab with 4 x 4 m slabs tilted 30 and 25 degrees beside it, nothing below
+// (no ground: what the camera sees between them is no surface, unsafe in the truth and invalid
+// in depth), seen from 10 m above the level one
+sim::WorldMjcf OneFlatSlabAmongSteepOnes() {
+  return render::Geoms(
+      "    <geom name=\"level\" type=\"box\" pos=\"0 0 1\" size=\"2 2 0.125\"/>\n"
+      "    <geom name=\"west\" type=\"box\" pos=\"-5 0 1\" euler=\"0 0.5236 0\" size=\"2 2 "
+      "0.125\"/>\n"
+      "    <geom name=\"east\" type=\"box\" pos=\"5 0 1\" euler=\"0 -0.5236 0\" size=\"2 2 "
+      "0.125\"/>\n"
+      "    <geom name=\"north\" type=\"box\" pos=\"0 5 1\" euler=\"0.4363 0 0\" size=\"2 2 "
+      "0.125\"/>\n");
+}
+
+TEST(DetectorPresets, OnlyTheLevelSlabAmongSteepOnesHoldsSites) {
+  const SurveyResult r = Survey(OneFlatSlabAmongSteepOnes(),
+                                Eigen::AlignedBox2d(Eigen::Vector2d(-9, -7), Eigen::Vector2d(9, 8)),
+                                {Eigen::Vector3d(0.0, 0.0, 10.0)});
+  Print("one_level_slab", r);
+  for (const DetectionScore* s : {&r.paper, &r.px4}) {
+    ASSERT_EQ(s->status, ScoringStatus::kOk) << s->message;
+    // the level top is the one safe region one footprint across
+    EXPECT_EQ(s->evaluation.safe_regions, 1);
+    EXPECT_GE(s->evaluation.sites, 1);
+    EXPECT_DOUBLE_EQ(s->precision, 1.0);
+    EXPECT_DOUBLE_EQ(s->recall, 1.0);
+  }
+}
+
+TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
+  std::printf("  | world           | det.  | precision | recall | sites | regions | seen |\n");
+  std::map<std::string, SurveyResult> results;
+  for (const char* name : {"collapsed_block", "rubble_field", "flat_control"}) {
+    worlds::WorldSpec spec = worlds::Preset(name);
+    spec.seed = 1;
+    const worlds::World world = worlds::Generate(spec);
+    // 15 frames from 10 m, heading east; each sees 11.5 m along x and 15.4 m along y (the
+    // image's long side lies along the body's y), so frames 9 m and lanes 12 m apart overlap by
+    // more than a footprint: the seen ground stays connected where nothing hides it
+    const SurveyResult r =
+        Survey(world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
+               LawnMower(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
+                         Eigen::Vector2d(9.0, 12.0), 10.0));
+    Print(name, r);
+    ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;
+    ASSERT_EQ(r.px4.status, ScoringStatus::kOk) << r.px4.message;
+    EXPECT_EQ(r.frames, 15);
+    EXPECT_GT(r.seen_fraction, 0.7) << name;  // 47.6 x 39.4 m of the 52 x 42 m grid, less shade
+    for (const DetectionScore* s : {&r.paper, &r.px4}) {
+      // every preset has open safe ground, and each detector finds some of it
+      EXPECT_GE(s->evaluation.safe_regions, 1) << name;
+      EXPECT_GE(s->evaluation.regions_with_site, 1) << name;
+    }
+    results[name] = r;
+  }
+  // the presets as specified: flat_control is mostly flat, rubble_field has few safe spots
+  EXPECT_GT(results["flat_control"].seen_safe_fraction, 0.9);
+  EXPECT_GT(results["flat_control"].seen_safe_fraction,
+            results["collapsed_block"].seen_safe_fraction);
+  EXPECT_GT(results["collapsed_block"].seen_safe_fraction,
+            results["rubble_field"].seen_safe_fraction);
+  // where > 90% of the seen ground is safe, sites dropped at random would be safe ~90% of the
+  // time; a detector must do at least about as well (below 0.8 it would prefer unsafe spots)
+  EXPECT_GE(results["flat_control"].paper.precision, 0.8);
+  EXPECT_GE(results["flat_control"].px4.precision, 0.8);
+}
+
+}  // namespace
+}  // namespace lander::scoring
