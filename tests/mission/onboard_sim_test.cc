@@ -4,6 +4,7 @@
 // (the real episode runner is sim/run; this keeps to the least that proves the loop closes.)
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 
@@ -88,9 +89,14 @@ TEST(OnboardSim, SurveysThenLandsOnItsFeetAtTheSiteNearestTheOperatorsPoint) {
   ASSERT_TRUE(telemetry.chosen_site_id.has_value());
   EXPECT_EQ(telemetry.setpoint.mode, msgs::AttitudeThrustSetpoint::Mode::kMotorsOff);
 
-  // on its feet, nothing else touched
+  // on its feet, nothing else touched. a rigid four-legged frame on ground that is safe but not
+  // a perfect plane (roughness up to 5 cm) rests on three or four of them
   const sim::ContactReport& contacts = sim.contacts();
-  EXPECT_EQ(contacts.FeetInContact(), 4);
+  EXPECT_GE(contacts.FeetInContact(), 3);
+  const double tilt_deg =
+      std::acos(std::clamp((sim.truth().q_W_B * Eigen::Vector3d::UnitZ()).z(), -1.0, 1.0)) * 180.0 /
+      M_PI;
+  EXPECT_LT(tilt_deg, 5.0);  // resting level on level ground
   EXPECT_FALSE(contacts.ever_crash_contact) << contacts.first_crash_part;
   EXPECT_FALSE(contacts.ever_leg_contact);
   // near the chosen site: the site and the flight share the estimate, so what is left is the
