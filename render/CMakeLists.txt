@@ -8,6 +8,7 @@ lander_add_module(render
     depth_image_io.cc
     depth_mode.cc
     depth_noise.cc
+    frustum_cull.cc
     osmesa_context.cc
     render_options.cc
     stereo_matcher.cc

@@ -1,10 +1,13 @@
 #include "render/camera_renderer.h"
 
+#include <GL/gl.h>
+
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
 
+#include "render/frustum_cull.h"
 #include "sim/mujoco_model.h"
 
 namespace lander::render {
@@ -63,6 +66,14 @@ CameraRenderer::CameraRenderer(const mjModel* model, int width, int height,
   option_.frame = mjFRAME_NONE;
   option_.label = mjLABEL_NONE;
 
+  if (!options_.trilinear_filtering) {
+    for (int i = 0; i < context_.ntexture; ++i) {
+      if (context_.textureType[i] != mjTEXTURE_2D) continue;
+      glBindTexture(GL_TEXTURE_2D, context_.texture[i]);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_NEAREST);
+    }
+  }
+
   mjv_defaultCamera(&camera_);
   camera_.type = mjCAMERA_FIXED;
 }
@@ -96,6 +107,11 @@ RenderResult CameraRenderer::Render(mjData* data, int camera, cv::Mat* bgr, cv::
   camera_.fixedcamid = camera;
   mjv_updateScene(model_, data, &option_, nullptr, &camera_, mjCAT_STATIC | mjCAT_DYNAMIC, &scene_);
   mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  // geoms out of view still cast shadows and show in mirrors
+  const bool out_of_view_shows = bgr != nullptr && (options_.shadows || options_.reflections);
+  if (options_.frustum_culling && !out_of_view_shows) {
+    CullOutsideView(model_, data, camera, static_cast<double>(width_) / height_, &scene_);
+  }
 
   // one pass gives both images when the colour view draws nothing that depth must not see
   const bool colour_extras = options_.shadows || options_.reflections || options_.skybox;

@@ -25,7 +25,8 @@ struct DepthNoiseOptions {
 };
 
 // adds independent gaussian noise of standard deviation Sigma(z) to every valid pixel of a
-// CV_32F depth image, in place, drawing from `stream` in row-major order; NaN stays NaN
+// CV_32F depth image, in place, from a generator `stream` seeds (one draw of it per call); NaN
+// stays NaN
 void AddAxialNoise(const DepthNoiseOptions& options, sim::RandomStream& stream, cv::Mat* depth);
 
 }  // namespace lander::render

@@ -137,8 +137,10 @@ StereoRenderResult StereoRig::Render(mjData* data, double t) {
   out.status =
       renderer_.Render(data, left_camera_, &frame.left, buffer_depth ? &frame.depth : nullptr);
   if (!out.status.ok()) return out;
-  out.status = renderer_.Render(data, right_camera_, &frame.right, nullptr);
-  if (!out.status.ok()) return out;
+  if (options_.right_view || options_.depth_mode == DepthMode::kStereo) {
+    out.status = renderer_.Render(data, right_camera_, &frame.right, nullptr);
+    if (!out.status.ok()) return out;
+  }
 
   switch (options_.depth_mode) {
     case DepthMode::kGroundTruth:

@@ -26,6 +26,10 @@ struct StereoRigOptions {
   DepthNoiseOptions noise;       // gt_noise only
   StereoMatcherOptions matcher;  // stereo only
   RenderOptions render;          // how the colour views are drawn
+  // render the right view in the gt modes too; off when nothing downstream reads it (the
+  // stereo mode always renders it: its depth is matched from the pair). frame.right is empty
+  // when it is not rendered
+  bool right_view = true;
 
   // "" when valid, else the offending field with its path, e.g. "matcher.block_size = 4: ..."
   std::string Validate() const;
@@ -38,7 +42,7 @@ struct StereoRenderResult {
 };
 
 // the vehicle's downward stereo pair (cameras and sites sim::mjcf_names::kStereoLeft / Right of
-// a model built by sim::BuildMjcf): renders both views at the pose in mjData and gives depth by
+// a model built by sim::BuildMjcf): renders the views at the pose in mjData and gives depth by
 // the chosen mode. intrinsics, baseline and T_B_C are read from the model once, and checked to
 // be a rectified pair.
 class StereoRig {

@@ -17,6 +17,8 @@ class RandomStream {
   double Gaussian() { return normal_(engine_); }
   // uniform draw in [0, 1)
   double Uniform() { return uniform_(engine_); }
+  // 64 uniform bits, e.g. to seed a faster generator for bulk draws
+  uint64_t Bits() { return engine_(); }
 
  private:
   // fnv-1a over the name, then splitmix64 over (seed ^ hash): close seeds and similar names

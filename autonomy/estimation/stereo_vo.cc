@@ -7,6 +7,7 @@
 #include <opencv2/core/hal/hal.hpp>
 #include <opencv2/features2d.hpp>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <stdexcept>
 
 #include "autonomy/core/validation.h"
@@ -41,6 +42,9 @@ std::string StereoVoOptions::Validate() const {
     return FieldError("stereo_uniqueness", stereo_uniqueness, "must be in (0, 1]");
   }
   if (!IsPositive(max_depth)) return FieldError("max_depth", max_depth, "must be > 0");
+  if (!IsPositive(max_depth_spread)) {
+    return FieldError("max_depth_spread", max_depth_spread, "must be > 0");
+  }
   if (!IsPositive(search_radius)) return FieldError("search_radius", search_radius, "must be > 0");
   if (min_inliers < 6)
     return FieldError("min_inliers", min_inliers, "must be >= 6 (PnP needs them)");
@@ -65,15 +69,16 @@ StereoVo::StereoVo(const StereoVoOptions& options) : options_(options) {
                          cv::ORB::HARRIS_SCORE, 31, options.fast_threshold);
 }
 
-StereoVo::StereoPoints StereoVo::Triangulate(const msgs::StereoFrame& frame) const {
-  std::vector<cv::KeyPoint> keypoints;
-  cv::Mat descriptors;
-  const cv::Mat left = Gray(frame.left);
-  const cv::Mat right = Gray(frame.right);
-  orb_->detectAndCompute(left, cv::noArray(), keypoints, descriptors);
-  StereoPoints out;
-  if (keypoints.empty()) return out;
+StereoVo::Features StereoVo::Detect(const cv::Mat& left_gray) const {
+  Features out;
+  orb_->detectAndCompute(left_gray, cv::noArray(), out.keypoints, out.descriptors);
+  return out;
+}
 
+StereoVo::StereoPoints StereoVo::Triangulate(const msgs::StereoFrame& frame,
+                                             const cv::Mat& left_gray, Features features) const {
+  StereoPoints out;
+  if (features.keypoints.empty()) return out;
   const auto& K = frame.intrinsics;
   const double fB = K.fx * frame.baseline;
   const double min_disparity = std::max(options_.min_disparity, fB / options_.max_depth);
@@ -81,24 +86,59 @@ StereoVo::StereoPoints StereoVo::Triangulate(const msgs::StereoFrame& frame) con
   row.min_disparity = static_cast<int>(std::floor(min_disparity)) - 1;
   row.max_disparity = options_.max_disparity;
   row.uniqueness = options_.stereo_uniqueness;
-  out.descriptors.create(0, descriptors.cols, descriptors.type());
-  out.descriptors.reserve(keypoints.size());
-  for (size_t i = 0; i < keypoints.size(); ++i) {
-    const int u = static_cast<int>(std::lround(keypoints[i].pt.x));
-    const int v = static_cast<int>(std::lround(keypoints[i].pt.y));
-    const double disparity = MatchAlongRow(left, right, u, v, row);
-    if (disparity < min_disparity) continue;
-    const double z = fB / disparity;
-    out.keypoints.push_back(keypoints[i]);
-    out.descriptors.push_back(descriptors.row(static_cast<int>(i)));
-    // the point lies on the ray of the pixel the disparity was measured at
-    out.points_C.emplace_back(static_cast<float>((u - K.cx) * z / K.fx),
-                              static_cast<float>((v - K.cy) * z / K.fy), static_cast<float>(z));
+  const cv::Mat right =
+      options_.point_source == VoPointSource::kRowSearch ? Gray(frame.right) : cv::Mat();
+
+  // the keypoint's point in the left camera frame, or nullopt where it has no depth
+  const auto point_of = [&](const cv::Point2f& pt) -> std::optional<cv::Point3f> {
+    // a ray and a depth: the ray through (u, v), z along the optical axis
+    const auto on_ray = [&](double u, double v, double z) {
+      return cv::Point3f(static_cast<float>((u - K.cx) * z / K.fx),
+                         static_cast<float>((v - K.cy) * z / K.fy), static_cast<float>(z));
+    };
+    if (options_.point_source == VoPointSource::kRowSearch) {
+      // the point lies on the ray of the pixel the disparity was measured at
+      const int u = static_cast<int>(std::lround(pt.x)), v = static_cast<int>(std::lround(pt.y));
+      const double disparity = MatchAlongRow(left_gray, right, u, v, row);
+      if (disparity < min_disparity) return std::nullopt;
+      return on_ray(u, v, fB / disparity);
+    }
+    // the depth at the keypoint's subpixel position, bilinear over its 2x2 pixels, unless
+    // the 3x3 around them spans an occlusion edge
+    const cv::Mat& depth = frame.depth;
+    const int u0 = static_cast<int>(std::floor(pt.x)), v0 = static_cast<int>(std::floor(pt.y));
+    if (u0 < 1 || v0 < 1 || u0 + 2 >= depth.cols || v0 + 2 >= depth.rows) return std::nullopt;
+    float lo = INFINITY, hi = -INFINITY;
+    for (int v = v0 - 1; v <= v0 + 2; ++v) {
+      const float* row_ptr = depth.ptr<float>(v);
+      for (int u = u0 - 1; u <= u0 + 2; ++u) {
+        if (!std::isfinite(row_ptr[u])) return std::nullopt;
+        lo = std::min(lo, row_ptr[u]);
+        hi = std::max(hi, row_ptr[u]);
+      }
+    }
+    const double a = pt.x - u0, b = pt.y - v0;
+    const double z =
+        (1 - b) * ((1 - a) * depth.at<float>(v0, u0) + a * depth.at<float>(v0, u0 + 1)) +
+        b * ((1 - a) * depth.at<float>(v0 + 1, u0) + a * depth.at<float>(v0 + 1, u0 + 1));
+    if (z <= 0.0 || z > options_.max_depth || hi - lo > options_.max_depth_spread * z) {
+      return std::nullopt;
+    }
+    return on_ray(pt.x, pt.y, z);
+  };
+  out.descriptors.create(0, features.descriptors.cols, features.descriptors.type());
+  out.descriptors.reserve(features.keypoints.size());
+  for (size_t i = 0; i < features.keypoints.size(); ++i) {
+    const std::optional<cv::Point3f> point = point_of(features.keypoints[i].pt);
+    if (!point) continue;
+    out.keypoints.push_back(features.keypoints[i]);
+    out.descriptors.push_back(features.descriptors.row(static_cast<int>(i)));
+    out.points_C.push_back(*point);
   }
   return out;
 }
 
-void StereoVo::Match(const StereoPoints& current, const msgs::CameraIntrinsics& K,
+void StereoVo::Match(const Features& current, const msgs::CameraIntrinsics& K,
                      const Eigen::Isometry3d* T_C_Ckf, std::vector<cv::Point3f>& object,
                      std::vector<cv::Point2f>& image) const {
   object.clear();
@@ -186,20 +226,33 @@ void StereoVo::ResetMotion() {
 
 VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
   VoResult result;
-  StereoPoints current = Triangulate(frame);
-  result.features = static_cast<int>(current.points_C.size());
+  const bool from_depth = options_.point_source == VoPointSource::kDepthImage;
+  const cv::Mat& needed = from_depth ? frame.depth : frame.right;
+  if (needed.empty() || needed.size() != frame.left.size() ||
+      (from_depth && needed.type() != CV_32F)) {
+    ResetMotion();
+    keyframe_ = StereoPoints{};
+    result.message = from_depth ? "the frame has no CV_32F depth image of the left's size"
+                                : "the frame has no right image of the left's size";
+    return result;
+  }
+  const cv::Mat left = Gray(frame.left);
+  Features current = Detect(left);
+  result.features = static_cast<int>(current.keypoints.size());
   const auto make_keyframe = [&](const std::string& why) {
     ResetMotion();
-    if (result.features < options_.min_inliers) {
+    keyframe_ = Triangulate(frame, left, std::move(current));
+    const int points = static_cast<int>(keyframe_.points_C.size());
+    if (points < options_.min_inliers) {
       result.status = VoStatus::kFailed;
-      result.message = why + "; only " + std::to_string(result.features) +
-                       " stereo points, too few for a keyframe";
+      result.message = why + "; only " + std::to_string(points) +
+                       " keypoints with a depth, too few for a keyframe";
       keyframe_ = StereoPoints{};
       return result;
     }
-    keyframe_ = std::move(current);
     result.status = VoStatus::kNewKeyframe;
     result.message = why;
+    result.keyframe_points = points;
     result.keyframe_id = ++keyframe_id_;
     return result;
   };
@@ -278,10 +331,14 @@ VoResult StereoVo::Track(const msgs::StereoFrame& frame) {
   const bool few = result.inliers < options_.keyframe_inlier_ratio * keyframe_.points_C.size();
   const bool far = result.T_Ckf_C.translation().norm() > options_.keyframe_distance;
   if (few || far) {
-    // the next frames track against this one
-    keyframe_ = std::move(current);
-    result.became_keyframe = ++keyframe_id_;
-    last_T_Ckf_C_.setIdentity();
+    // the next frames track against this one, if it has enough points (else the old one stays)
+    StereoPoints points = Triangulate(frame, left, std::move(current));
+    if (static_cast<int>(points.points_C.size()) >= options_.min_inliers) {
+      result.keyframe_points = static_cast<int>(points.points_C.size());
+      keyframe_ = std::move(points);
+      result.became_keyframe = ++keyframe_id_;
+      last_T_Ckf_C_.setIdentity();
+    }
   }
   return result;
 }

@@ -285,6 +285,14 @@ bool Mission::CheckSignals(const MissionInput& in) {
 }
 
 std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
+  // not again: the sites tried, and those near a failed one
+  std::set<int> excluded = tried_;
+  const double r2 = options_.failed_site_radius * options_.failed_site_radius;
+  for (const perception::LandingSite& site : in.sites) {
+    for (const Eigen::Vector3d& failed : failed_W_) {
+      if ((site.p_W - failed).squaredNorm() <= r2) excluded.insert(site.id);
+    }
+  }
   switch (trigger_) {
     case LandingTrigger::kPlanned: {
       Eigen::Vector3d point = planned_point_W_;
@@ -293,21 +301,21 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
           point = seen->second;
         }
       }
-      return RankNearPoint(in.sites, point, tried_);
+      return RankNearPoint(in.sites, point, excluded);
     }
     case LandingTrigger::kLowBattery: {
       const double power = std::isfinite(battery_power_) && battery_power_ > 0.0
                                ? battery_power_
                                : options_.energy.hover_power;
-      return RankByEnergy(in.sites, in.estimate.p_W, options_.energy, power, tried_);
+      return RankByEnergy(in.sites, in.estimate.p_W, options_.energy, power, excluded);
     }
     case LandingTrigger::kCommsLoss:
-      return RankNearStation(in.sites, options_.remote_station_W, tried_);
+      return RankNearStation(in.sites, options_.remote_station_W, excluded);
     case LandingTrigger::kUnhealthy:
-      return RankByScore(in.sites, in.estimate.p_W, options_.unhealthy_max_distance, tried_);
+      return RankByScore(in.sites, in.estimate.p_W, options_.unhealthy_max_distance, excluded);
     case LandingTrigger::kSurveyComplete:
       return RankByScore(in.sites, in.estimate.p_W, std::numeric_limits<double>::infinity(),
-                         tried_);
+                         excluded);
     case LandingTrigger::kNone:
       break;
   }
@@ -372,9 +380,11 @@ MissionCommand Mission::StepSelect(const MissionInput& in) {
   const std::string rank = " (best of " + std::to_string(ranked.size()) + " by the " +
                            ToString(trigger_) + " rule: " + best.why + ")";
   if (plan.status != planning::LandingPlanStatus::kSuccess) {
+    failed_W_.push_back(best.site.p_W);
     Note(in.t,
          "plan to " + site + rank + " failed: " + planning::ToString(plan.status) + " " +
-             plan.message + "; trying the next site",
+             plan.message +
+             Format("; trying the next site more than %.1f m away", options_.failed_site_radius),
          best.site.id);
     return Command(MissionCommand::Kind::kKeep);
   }

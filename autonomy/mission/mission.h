@@ -137,6 +137,7 @@ class Mission {
   // every site ever listed, by id (an id may vanish when clusters merge)
   std::map<int, Eigen::Vector3d> seen_sites_W_;
   std::set<int> tried_;
+  std::vector<Eigen::Vector3d> failed_W_;  // m, the sites whose plans failed
   int attempts_ = 0;
   std::optional<int> chosen_site_id_;
   std::optional<Eigen::Vector3d> target_W_;

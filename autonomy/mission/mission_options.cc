@@ -56,6 +56,9 @@ std::string MissionOptions::Validate() const {
   if (max_site_attempts < 1) {
     return FieldError("max_site_attempts", max_site_attempts, "must be >= 1");
   }
+  if (!IsNonNegative(failed_site_radius)) {
+    return FieldError("failed_site_radius", failed_site_radius, "must be >= 0");
+  }
   if (std::string e = Nested("energy", energy.Validate()); !e.empty()) return e;
   if (!IsNonNegative(unhealthy_hover_time)) {
     return FieldError("unhealthy_hover_time", unhealthy_hover_time, "must be >= 0");

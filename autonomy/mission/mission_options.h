@@ -41,6 +41,10 @@ struct MissionOptions {
 
   // site choice and planning
   int max_site_attempts = 5;  // plans tried (over all sites) before giving up on sites
+  // m: once a site's plan fails, the sites this close to it are not tried either. neighbours
+  // share the obstacles that failed it (a roof's sites behind the same parapet), so the next
+  // attempt goes somewhere else. 0: only the failed site itself
+  double failed_site_radius = 2.0;
   EnergyModelOptions energy;  // the low-battery ranking
 
   // unhealthy estimate

@@ -122,7 +122,6 @@ class Onboard {
   double last_detection_t_ = -std::numeric_limits<double>::infinity();
   double last_mapping_t_ = -std::numeric_limits<double>::infinity();
   double last_mesh_t_ = -std::numeric_limits<double>::infinity();
-  int detector_frame_ = 0;
   std::deque<ChoosingFrame> recent_frames_;
   std::optional<ChoosingFrame> choosing_frame_;
   std::optional<int> choosing_site_id_;

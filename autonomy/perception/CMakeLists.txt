@@ -21,4 +21,5 @@ lander_add_module(perception
     site_pipeline.cc
     stage_timer.cc
     steepness.cc
+    surface_scale.cc
   DEPS lander::core lander::msgs Eigen3::Eigen opencv_core opencv_imgproc nanoflann::nanoflann)

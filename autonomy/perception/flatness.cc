@@ -34,6 +34,10 @@ FlatnessStats ComputeFlatness(const cv::Mat& depth, const cv::Mat& valid, const 
     const uint8_t* ok = valid.ptr<uint8_t>(v);
     uint8_t* f = free_space.ptr<uint8_t>(v);
     for (int u = 0; u < depth.cols; ++u) f[u] = ok[u] & static_cast<uint8_t>(~e[u]);
+    if (options.extra_edges != nullptr) {
+      const uint8_t* x = options.extra_edges->ptr<uint8_t>(v);
+      for (int u = 0; u < depth.cols; ++u) f[u] = x[u] ? 0 : f[u];
+    }
     if (options.cos_tilt == nullptr) continue;
     const float* c = options.cos_tilt->ptr<float>(v);
     for (int u = 0; u < depth.cols; ++u) f[u] = c[u] >= options.min_cos_tilt ? f[u] : 0;  // NaN: 0

@@ -13,6 +13,8 @@ struct FlatnessOptions {
   // when set, pixels with cos(theta) below min_cos_tilt (or no normal) count as edges too
   const cv::Mat* cos_tilt = nullptr;
   float min_cos_tilt = -2.0f;
+  // when set (CV_8U), its non-zero pixels are edges too (noisy depth: RoughEdges)
+  const cv::Mat* extra_edges = nullptr;
 };
 
 struct FlatnessStats {

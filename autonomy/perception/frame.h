@@ -52,7 +52,13 @@ struct FrameResult {
   std::string message;
   std::vector<DenseSite> dense;  // candidates, one per world cell, in pixel raster order
   int valid_pixels = 0;          // pixels with depth in range
-  int candidate_pixels = 0;      // pixels that passed every per-pixel test
+  // px, side of the box the depth was averaged over for normals and edges (1: none, exact depth;
+  // the paper detector on noisy depth, see surface_scale.h), and the slope noise it measured
+  int smoothing_box = 1;
+  int edge_box = 1;              // px, side of the box of the bumps and steps test there (1: none)
+  float slope_noise_deg = 0.0f;  // deg, 1-sigma, at smoothing_box
+  float raw_slope_noise_deg = 0.0f;  // deg, 1-sigma, on the depth as it came
+  int candidate_pixels = 0;          // pixels that passed every per-pixel test
   // filled only when the detector's keep_layers option is set (they are copies)
   std::vector<Layer> layers;
   cv::Mat candidate_mask;  // CV_8U, 255 where a pixel passed; only with keep_layers

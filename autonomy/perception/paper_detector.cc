@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <opencv2/core.hpp>
 #include <stdexcept>
 
 #include "autonomy/perception/decision_map.h"
@@ -63,14 +65,49 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
     return result;
   }
 
-  // eq. 4-5, in the world frame (before flatness, which can use the slopes)
+  // the scale of the geometry (surface_scale.h): the depth as it is, or on noisy depth its
+  // average over the smallest box that keeps the slope noise within max_slope_noise_deg. the
+  // normals, edges and the footprint's size then come from that surface; J_DE uses the raw depth
   Stopwatch steep_watch;
+  const double focal_px = std::max(input.intrinsics.fx, input.intrinsics.fy);
+  const cv::Mat* geometry_depth = &depth_;
+  const cv::Mat* geometry_valid = &valid_;
+  if (options_.max_slope_noise_deg > 0.0) {
+    SurfaceScaleOptions scale_options;
+    scale_options.max_slope_noise = std::tan(options_.max_slope_noise_deg * M_PI / 180.0);
+    scale_options.focal_px = focal_px;
+    scale_options.footprint_radius = input.footprint_radius;
+    scale_options.rough_step = options_.canny_low_step;
+    const SurfaceScale scale = ChooseSurfaceScale(depth_, scale_options, scale_work_);
+    result.smoothing_box = scale.box;
+    result.slope_noise_deg = static_cast<float>(std::atan(scale.slope_noise) * 180.0 / M_PI);
+    result.raw_slope_noise_deg =
+        static_cast<float>(std::atan(scale.raw_slope_noise) * 180.0 / M_PI);
+    if (scale.box > 1) {
+      SmoothDepth(scale_work_, scale.box, smooth_depth_, smooth_valid_);
+      // holes stay holes (edges for J_FL): a matcher drops exactly what sticks out (occlusions,
+      // thin poles its speckle filter removed). the average only spans them for the normals
+      cv::bitwise_and(smooth_valid_, valid_, smooth_valid_);
+      RoughEdges(scale_work_, smooth_depth_, scale, options_.canny_low_step, rough_);
+      result.edge_box = scale.edge_box;
+      geometry_depth = &smooth_depth_;
+      geometry_valid = &smooth_valid_;
+    }
+  }
+
+  // eq. 4-5, in the world frame (before flatness, which can use the slopes)
   const Eigen::Matrix3d R_W_C = input.T_W_C.linear();
-  BackProjectToWorld(depth_, input.intrinsics, R_W_C, points_);
-  ComputeSteepness(points_, options_.normal_window, options_.max_slope_deg * M_PI / 180.0, du_, dv_,
-                   cos_tilt_, j_n_);
+  BackProjectToWorld(*geometry_depth, input.intrinsics, R_W_C, points_);
+  const double theta_th = options_.max_slope_deg * M_PI / 180.0;
+  if (result.smoothing_box > 1) {
+    // the gradient between the two boxes beside each pixel: over 2 boxes, at most the footprint
+    ComputeSteepnessAtScale(points_, (result.smoothing_box + 1) / 2, theta_th, du_, dv_, cos_tilt_,
+                            j_n_);
+  } else {
+    ComputeSteepness(points_, options_.normal_window, theta_th, du_, dv_, cos_tilt_, j_n_);
+  }
   const Elapsed steepness_time = steep_watch.Lap();
-  const float min_cos_tilt = static_cast<float>(std::cos(options_.max_slope_deg * M_PI / 180.0));
+  const float min_cos_tilt = static_cast<float>(std::cos(theta_th));
 
   // eq. 2-3
   FlatnessOptions flat;
@@ -81,16 +118,23 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
     flat.cos_tilt = &cos_tilt_;
     flat.min_cos_tilt = min_cos_tilt;
   }
+  if (result.smoothing_box > 1) flat.extra_edges = &rough_;
   watch.Lap();
-  const FlatnessStats flatness =
-      ComputeFlatness(depth_, valid_, range, flat, quantised_, edges_, free_space_, j_fl_);
+  const FlatnessStats flatness = ComputeFlatness(*geometry_depth, *geometry_valid, range, flat,
+                                                 quantised_, edges_, free_space_, j_fl_);
   timing.Add("flatness", watch.Lap(),
              Bytes(quantised_) + Bytes(edges_) + Bytes(free_space_) + Bytes(j_fl_));
-  timing.Add("steepness", steepness_time,
-             Bytes(points_) + Bytes(du_) + Bytes(dv_) + Bytes(cos_tilt_) + Bytes(j_n_));
+  size_t steepness_bytes =
+      Bytes(points_) + Bytes(du_) + Bytes(dv_) + Bytes(cos_tilt_) + Bytes(j_n_);
+  if (result.smoothing_box > 1)
+    steepness_bytes += Bytes(scale_work_.zeroed) + Bytes(scale_work_.valid01) +
+                       Bytes(scale_work_.depth_sum) + Bytes(scale_work_.valid_count) +
+                       Bytes(smooth_depth_) + Bytes(smooth_valid_) + Bytes(rough_);
+  timing.Add("steepness", steepness_time, steepness_bytes);
 
   const Eigen::Vector3d camera_p_W = input.T_W_C.translation();
-  const EnergyStats energy = ComputeEnergy(points_, camera_p_W - input.vehicle_p_W, valid_, j_ec_);
+  const EnergyStats energy =
+      ComputeEnergy(points_, camera_p_W - input.vehicle_p_W, *geometry_valid, j_ec_);
   timing.Add("energy", watch.Lap(), Bytes(j_ec_));
 
   // min-max normalisation and eq. 6. J_DE's range follows from the depth range: its largest
@@ -113,10 +157,12 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
   ComputeDecisionMap(decision_in, decision_);
   timing.Add("final_map", watch.Lap(), Bytes(decision_));
 
-  DenseSiteInputs dense_in{&decision_, &depth_, &j_fl_, &cos_tilt_, &points_, &du_, &dv_};
+  // the footprint is projected at the geometry's depth (on noisy depth the average: the raw one
+  // would jitter its size); J is NaN wherever the raw depth is, so holes stay no sites
+  DenseSiteInputs dense_in{&decision_, geometry_depth, &j_fl_, &cos_tilt_, &points_, &du_, &dv_};
   dense_in.camera_p_W = camera_p_W;
   dense_in.threshold = options_.threshold;
-  dense_in.focal_px = std::max(input.intrinsics.fx, input.intrinsics.fy);
+  dense_in.focal_px = focal_px;
   dense_in.footprint_radius = input.footprint_radius;
   dense_in.min_cos_tilt = options_.reject_steeper ? min_cos_tilt : -2.0f;
   dense_in.cell_size = options_.dense_cell_size;
@@ -126,11 +172,24 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
 
   result.message = std::to_string(result.candidate_pixels) + " candidate pixels, " +
                    std::to_string(result.dense.size()) + " dense sites";
+  if (result.smoothing_box > 1) {
+    char note[160];
+    std::snprintf(note, sizeof note,
+                  "; noisy depth (slope noise %.1f deg): normals and edges on a %d px box average "
+                  "(%.1f deg), bumps and steps at %d px",
+                  result.raw_slope_noise_deg, result.smoothing_box, result.slope_noise_deg,
+                  result.edge_box);
+    result.message += note;
+  }
   if (options_.keep_layers) {
     result.layers.push_back({"depth", depth_.clone(), true});
+    if (result.smoothing_box > 1)
+      result.layers.push_back({"smoothed_depth", smooth_depth_.clone(), true});
     result.layers.push_back({"depth_accuracy", MaskedCopy(j_de_, valid_), true});
     result.layers.push_back({"flatness", MaskedCopy(j_fl_, valid_), true});
-    result.layers.push_back({"edges", MaskedCopy(edges_, valid_), true});
+    cv::Mat all_edges = edges_;
+    if (result.smoothing_box > 1) all_edges = edges_ | rough_;
+    result.layers.push_back({"edges", MaskedCopy(all_edges, valid_), true});
     result.layers.push_back({"steepness", MaskedCopy(j_n_, valid_), true});
     // the energy score as it enters J (less distance scores higher)
     result.layers.push_back(

@@ -8,14 +8,16 @@
 #include "autonomy/perception/detector.h"
 #include "autonomy/perception/paper_detector_options.h"
 #include "autonomy/perception/steepness.h"
+#include "autonomy/perception/surface_scale.h"
 
 namespace lander::perception {
 
 // the paper's landing-site detector (section III-B) on one depth frame: the costmaps J_DE, J_FL,
 // J_N, J_EC, the decision map J (eq. 6), and the dense candidates after the footprint filter.
 // timing stages, in the order of the paper's Table I: depth_accuracy, flatness, steepness
-// (includes the back-projection to the world frame; it runs before flatness, which uses the
-// slopes), energy, final_map, dense_detection.
+// (includes choosing the geometry's scale, the averaging of noisy depth and the back-projection
+// to the world frame; it runs before flatness, which uses the slopes and the averaged depth),
+// energy, final_map, dense_detection.
 // the work buffers live in the detector and are reused by the next frame of the same size.
 class PaperDetector final : public Detector {
  public:
@@ -30,6 +32,8 @@ class PaperDetector final : public Detector {
   PaperDetectorOptions options_;
   // work buffers, one per intermediate map
   cv::Mat depth_, valid_, j_de_;
+  SurfaceScaleWork scale_work_;
+  cv::Mat smooth_depth_, smooth_valid_, rough_;
   cv::Mat quantised_, edges_, free_space_, j_fl_;
   cv::Mat points_, du_, dv_, cos_tilt_, j_n_;
   cv::Mat j_ec_, decision_, candidates_;

@@ -37,6 +37,9 @@ std::string PaperDetectorOptions::Validate() const {
     return FieldError("quantisation_min_step", quantisation_min_step, "must be > 0");
   if (!(std::isfinite(max_slope_deg) && max_slope_deg > 0.0 && max_slope_deg < 90.0))
     return FieldError("max_slope_deg", max_slope_deg, "must be in (0, 90)");
+  if (!(std::isfinite(max_slope_noise_deg) && max_slope_noise_deg >= 0.0 &&
+        max_slope_noise_deg < max_slope_deg))
+    return FieldError("max_slope_noise_deg", max_slope_noise_deg, "must be in [0, max_slope_deg)");
   if (normal_window != 3 && normal_window != 5 && normal_window != 7)
     return FieldError("normal_window", normal_window, "must be 3, 5 or 7 (a Sobel aperture)");
   if (!IsPositive(dense_cell_size))

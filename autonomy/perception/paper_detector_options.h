@@ -34,6 +34,13 @@ struct PaperDetectorOptions {
   // tolerable slope
   bool reject_steeper = true;
   int normal_window = 5;  // px, 3, 5 or 7: 3D gradients are averaged over this square (eq. 4)
+  // noisy depth (a real sensor, or gt plus noise): the geometry, i.e. the normals of J_N and the
+  // edges of J_FL, is estimated on depth averaged over the smallest box that brings the slope
+  // noise, measured on each frame, to at most this 1-sigma error; the box never exceeds the
+  // footprint's radius. bumps and steps above canny_low_step are then found at a smaller scale
+  // where the noise allows (surface_scale.h). exact depth measures well under 1 deg and is used
+  // as it is, so this changes nothing there. 0 turns it off (eq. 3-4 on the raw depth always)
+  double max_slope_noise_deg = 2.0;  // deg, in [0, max_slope_deg)
 
   // dense sites: the candidates of one frame are thinned to one per world cell of this size (the
   // pixel nearest the cell centre), so the global list gets a few thousand spots, not 300k pixels

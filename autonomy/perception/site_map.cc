@@ -5,9 +5,12 @@
 #include <limits>
 #include <stdexcept>
 
-// nanoflann 1.4 copies a bounding box before setting it (harmless); -Werror would stop on it
+// nanoflann 1.4 copies a bounding box before setting it (harmless); gcc's -Werror would stop on
+// it (clang has no such warning)
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
 #pragma GCC diagnostic pop
 

@@ -89,13 +89,11 @@ void SteepnessScore(const cv::Mat& cos_tilt, double theta_th_rad, cv::Mat& j_n) 
   cv::patchNaNs(j_n, 0.0);  // no normal: no steepness score
 }
 
-void ComputeSteepness(const cv::Mat& points, int window, double theta_th_rad, cv::Mat& du,
-                      cv::Mat& dv, cv::Mat& cos_tilt, cv::Mat& j_n) {
-  // NaN spreads through the aperture: no normal is made up next to a hole
-  cv::Sobel(points, du, CV_32F, 1, 0, window, 1.0, 0.0, cv::BORDER_REPLICATE);
-  cv::Sobel(points, dv, CV_32F, 0, 1, window, 1.0, 0.0, cv::BORDER_REPLICATE);
+namespace {
 
-  const int rows = points.rows, cols = points.cols;
+// eq. 4: cos(theta) = n.z of the unit normal n = dv x du, per pixel
+void CosTiltFromGradients(const cv::Mat& du, const cv::Mat& dv, cv::Mat& cos_tilt) {
+  const int rows = du.rows, cols = du.cols;
   cos_tilt.create(rows, cols, CV_32F);
   for (int v = 0; v < rows; ++v) {
     const float* a = du.ptr<float>(v);
@@ -121,6 +119,55 @@ void ComputeSteepness(const cv::Mat& points, int window, double theta_th_rad, cv
       c[u] = nz / std::sqrt(nx * nx + ny * ny + nz * nz);  // eq. 4: n.z of the unit normal
     }
   }
+}
+
+}  // namespace
+
+void ComputeSteepness(const cv::Mat& points, int window, double theta_th_rad, cv::Mat& du,
+                      cv::Mat& dv, cv::Mat& cos_tilt, cv::Mat& j_n) {
+  // NaN spreads through the aperture: no normal is made up next to a hole
+  cv::Sobel(points, du, CV_32F, 1, 0, window, 1.0, 0.0, cv::BORDER_REPLICATE);
+  cv::Sobel(points, dv, CV_32F, 0, 1, window, 1.0, 0.0, cv::BORDER_REPLICATE);
+  CosTiltFromGradients(du, dv, cos_tilt);
+  SteepnessScore(cos_tilt, theta_th_rad, j_n);
+}
+
+void ComputeSteepnessAtScale(const cv::Mat& points, int half_lag, double theta_th_rad, cv::Mat& du,
+                             cv::Mat& dv, cv::Mat& cos_tilt, cv::Mat& j_n) {
+  const int rows = points.rows, cols = points.cols, h = std::max(1, half_lag);
+  du.create(rows, cols, CV_32FC3);
+  dv.create(rows, cols, CV_32FC3);
+  // the pair of samples 2h apart for pixel i of n: (i - h, i + h), shifted inwards near the border
+  // so that both keep whole boxes (of half side h - 1) inside the image: a clipped box, or a
+  // shorter lag, would make the border's normals noisier than the rest. the normal there is the
+  // one of the nearest full window (the same plane, up to 2h px away)
+  const auto first = [h](int i, int n) {
+    const int lo = h - 1, hi = n - h - 2 * h;  // first sample in [lo, hi]: both boxes whole
+    return hi >= lo ? std::clamp(i - h, lo, hi) : std::max(i - h, 0);
+  };
+  for (int v = 0; v < rows; ++v) {
+    const int v0 = first(v, rows);
+    const float* p = points.ptr<float>(v);
+    const float* up = points.ptr<float>(v0);
+    const float* down = points.ptr<float>(std::min(v0 + 2 * h, rows - 1));
+    float* a = du.ptr<float>(v);
+    float* b = dv.ptr<float>(v);
+    // dv: the rows h above and below
+    for (int i = 0; i < 3 * cols; ++i) b[i] = down[i] - up[i];
+    // du: the columns h left and right; in the interior (first(u) = u - h) a plain stencil
+    const int inner_begin = std::min(2 * h - 1, cols),
+              inner_end = std::max(inner_begin, cols - 2 * h + 1);
+    const auto border = [&](int u) {
+      const int u0 = first(u, cols);
+      const float* left = p + 3 * u0;
+      const float* right = p + 3 * std::min(u0 + 2 * h, cols - 1);
+      for (int c = 0; c < 3; ++c) a[3 * u + c] = right[c] - left[c];
+    };
+    for (int u = 0; u < inner_begin; ++u) border(u);
+    for (int i = 3 * inner_begin; i < 3 * inner_end; ++i) a[i] = p[i + 3 * h] - p[i - 3 * h];
+    for (int u = inner_end; u < cols; ++u) border(u);
+  }
+  CosTiltFromGradients(du, dv, cos_tilt);
   SteepnessScore(cos_tilt, theta_th_rad, j_n);
 }
 

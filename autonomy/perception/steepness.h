@@ -32,6 +32,16 @@ float FastAcos(float c);
 void ComputeSteepness(const cv::Mat& points, int window, double theta_th_rad, cv::Mat& du,
                       cv::Mat& dv, cv::Mat& cos_tilt, cv::Mat& j_n);
 
+// J_N like ComputeSteepness, with the average 3D gradients taken at a larger scale (noisy depth,
+// see surface_scale.h): on a point map back-projected from depth already averaged over boxes of
+// side 2 half_lag - 1, du(u, v) = P(u + half_lag, v) - P(u - half_lag, v) and dv likewise: the
+// difference of the two adjacent, non-overlapping boxes beside the pixel, which is the mean 3D
+// gradient over the window they span (Nakagawa et al.'s average, at that window). near the image
+// border the pair is shifted inwards, keeping its lag and whole boxes. NaN where either side is
+// NaN. same outputs as above
+void ComputeSteepnessAtScale(const cv::Mat& points, int half_lag, double theta_th_rad, cv::Mat& du,
+                             cv::Mat& dv, cv::Mat& cos_tilt, cv::Mat& j_n);
+
 // the unit normal at one pixel from the averaged gradients; NaN when undefined
 Eigen::Vector3f NormalAt(const cv::Mat& du, const cv::Mat& dv, int u, int v);
 

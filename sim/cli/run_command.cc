@@ -119,8 +119,9 @@ int RunScenario(const RunArguments& args) {
   worlds::World world;
   try {
     world = run::BuildWorld(scenario.world);
-  } catch (const std::invalid_argument& e) {
-    std::fprintf(stderr, "%s:0:0: world: %s\n", args.scenario.c_str(), e.what());
+  } catch (const run::WorldFileError& e) {
+    std::fprintf(stderr, "%s\nlander run: the world file of %s cannot be used\n",
+                 e.diagnostic.ToString().c_str(), args.scenario.c_str());
     return 2;
   }
   const std::string out = args.out.empty() ? "out/" + scenario.name : args.out;

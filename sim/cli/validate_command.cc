@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "render/depth_mode.h"
+#include "sim/run/world_source.h"
 #include "sim/scenario/scenario.h"
 #include "sim/scenario/schema_docs.h"
 
@@ -51,6 +52,16 @@ int RunValidate(const ValidateArguments& args) {
     return 2;
   }
   const scenario::Scenario& s = *result.scenario;
+  // a mesh or mjcf world is read and compiled now (a preset is generated from checked fields)
+  if (s.world.kind != scenario::WorldSource::Kind::kPreset) {
+    try {
+      run::BuildWorld(s.world);
+    } catch (const run::WorldFileError& e) {
+      std::fprintf(stderr, "%s\nlander validate: the world file of %s cannot be used\n",
+                   e.diagnostic.ToString().c_str(), args.file.c_str());
+      return 2;
+    }
+  }
   const std::string world = s.world.kind == scenario::WorldSource::Kind::kPreset
                                 ? s.world.preset
                                 : std::string(WorldKind(s.world));

@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -68,6 +71,43 @@ void CollectFiles(std::string& fragment, const std::filesystem::path& dir, const
   }
 }
 
+// the problem at the place the scenario names the world file
+WorldFileError NamedInScenario(const scenario::WorldSource& source, const std::string& key,
+                               const std::string& message) {
+  scenario::Diagnostic d = source.named_at;
+  d.message = key + ": " + message;
+  return WorldFileError(std::move(d));
+}
+
+// mujoco's error for the document compiled on its own (the vehicle not added), at the line it
+// names in the document's own text; nullopt when it compiles or names no line
+std::optional<scenario::Diagnostic> MjcfErrorInItsFile(std::string xml, const std::string& dir,
+                                                       const std::string& path) {
+  std::map<std::string, std::string> files;
+  try {
+    CollectFiles(xml, dir, path, files);  // same-line edits: line numbers stay
+    sim::LoadMjcf(xml, files, path);
+    return std::nullopt;
+  } catch (const std::exception& e) {
+    std::string message = e.what();
+    if (message.rfind(path + ": ", 0) == 0) message.erase(0, path.size() + 2);
+    std::smatch line_match;
+    if (!std::regex_search(message, line_match, std::regex("line ([0-9]+)"))) return std::nullopt;
+    const int line = std::stoi(line_match[1].str());
+    // the element mujoco names starts at the line's first non-blank character
+    std::istringstream lines(xml);
+    std::string text;
+    for (int i = 0; i < line && std::getline(lines, text); ++i) {
+    }
+    const size_t first = text.find_first_not_of(" \t");
+    // one line: mujoco's message spans several
+    message = std::regex_replace(message, std::regex("\\s*\n\\s*"), "; ");
+    while (!message.empty() && (message.back() == ' ' || message.back() == ';')) message.pop_back();
+    return scenario::Diagnostic{path, line, first == std::string::npos ? 1 : int(first) + 1,
+                                message};
+  }
+}
+
 }  // namespace
 
 sim::WorldMjcf WorldFromMjcf(const std::string& xml, const std::string& dir,
@@ -99,20 +139,26 @@ worlds::World BuildWorld(const scenario::WorldSource& source) {
     case Kind::kPreset:
       return worlds::Generate(source.spec);
     case Kind::kMesh: {
-      worlds::TriangleMesh mesh;
       try {
-        mesh = worlds::LoadMesh(source.mesh_path, source.mesh_load);
-      } catch (const std::runtime_error& e) {
-        throw std::invalid_argument(e.what());
+        const worlds::TriangleMesh mesh = worlds::LoadMesh(source.mesh_path, source.mesh_load);
+        return worlds::WorldAroundMesh(mesh, source.mesh_as_terrain, source.mesh_placement,
+                                       source.spec);
+      } catch (const std::exception& e) {
+        throw NamedInScenario(source, "world.mesh.file", e.what());
       }
-      return worlds::WorldAroundMesh(mesh, source.mesh_as_terrain, source.mesh_placement,
-                                     source.spec);
     }
     case Kind::kMjcf: {
       const std::filesystem::path path(source.mjcf_path);
+      const std::string dir = path.parent_path().string();
+      std::string xml;
       worlds::World world;
-      world.mjcf = WorldFromMjcf(ReadFile(path, source.mjcf_path), path.parent_path().string(),
-                                 source.mjcf_path);
+      try {
+        xml = ReadFile(path, source.mjcf_path);
+        world.mjcf = WorldFromMjcf(xml, dir, source.mjcf_path);
+      } catch (const std::exception& e) {
+        if (auto d = MjcfErrorInItsFile(xml, dir, source.mjcf_path)) throw WorldFileError(*d);
+        throw NamedInScenario(source, "world.mjcf.file", e.what());
+      }
       world.area = source.mjcf_area;
       return world;
     }

@@ -196,6 +196,9 @@ class Loader {
       s.onboard.planning.touchdown_height = s.sim.vehicle.gear_height;
     }
     s.onboard.estimation.initial_yaw = s.sim.start.yaw;
+    // the right view costs a second render per frame: only when something reads it
+    s.depth.right_view = s.onboard.estimation.use_vo && s.onboard.estimation.vo.point_source ==
+                                                            estimation::VoPointSource::kRowSearch;
 
     // files are relative to the scenario file
     const std::filesystem::path dir = file.parent_path();
@@ -213,6 +216,7 @@ class Loader {
         return;
       }
       *out = std::filesystem::absolute(p, ec).lexically_normal().string();
+      s.world.named_at = At(Where(leaf), "");
     };
     if (s.world.kind == WorldSource::Kind::kMesh) {
       resolve(draft_.mesh_file, "world.mesh.file", &s.world.mesh_path);

@@ -46,6 +46,10 @@ struct WorldSource {
   std::string mjcf_path;
   // m, the ground-truth / scoring area in W (x, y); kPreset and kMesh take it from the world
   Eigen::AlignedBox2d mjcf_area{Eigen::Vector2d(-20, -20), Eigen::Vector2d(20, 20)};
+
+  // kMesh, kMjcf: where the scenario names the file (no message), for the problems found when
+  // the file itself is read
+  Diagnostic named_at;
 };
 
 // which landing signal the scenario is about (the mission reacts to all of them on board)

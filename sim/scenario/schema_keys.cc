@@ -421,6 +421,10 @@ void DeclareDetector(Schema& s) {
       "a pixel steeper than theta_th is never a site");
   Add(s, p + "normal_window", F(scenario.onboard.perception.paper.normal_window), "px", "3, 5, 7",
       "");
+  Add(s, p + "max_slope_noise_deg", F(scenario.onboard.perception.paper.max_slope_noise_deg), "deg",
+      "[0, max_slope_deg)",
+      "noisy depth: normals and edges on depth averaged until the slope noise is this small "
+      "(at most over the footprint); 0: never");
   Add(s, p + "dense_cell_size", F(scenario.onboard.perception.paper.dense_cell_size), "m", "> 0",
       "");
   const std::string x = "detector.px4.";
@@ -463,6 +467,13 @@ void DeclareOnboard(Schema& s) {
       "at rest on the ground averaging the accelerometer");
   Add(s, "estimation.vo_covariance_scale", F(scenario.onboard.estimation.vo_covariance_scale), "",
       "> 0", "");
+  AddEnum<estimation::VoPointSource>(
+      s, "estimation.vo_points", F(scenario.onboard.estimation.vo.point_source),
+      {{"depth", estimation::VoPointSource::kDepthImage},
+       {"row_search", estimation::VoPointSource::kRowSearch}},
+      "where a VO keyframe's 3D points come from: depth: the depth image at each keypoint (the "
+      "camera's depth, by depth.mode); row_search: a patch search along the row of the right "
+      "image, which then is rendered too (a second render per frame)");
 
   s.AddSection("mapping", "the on-board OctoMap");
   Add(s, "mapping.rate", F(scenario.onboard.rates.mapping_rate), "Hz", ">= 0 (0: every frame)",
@@ -518,6 +529,8 @@ void DeclareMission(Schema& s) {
       "the operator's station (comms-loss landings go to the site nearest it)");
   Add(s, m + "max_site_attempts", F(scenario.onboard.mission.max_site_attempts), "", ">= 1",
       "plans tried before giving up on sites");
+  Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
+      "sites this close to one whose plan failed are not tried (0: only that site)");
   Add(s, m + "unhealthy_hover_time", F(scenario.onboard.mission.unhealthy_hover_time), "s", ">= 0",
       "");
   Add(s, m + "unhealthy_max_distance", F(scenario.onboard.mission.unhealthy_max_distance), "m",

@@ -25,8 +25,9 @@ void BM_EkfImu(benchmark::State& state) {
 }
 BENCHMARK(BM_EkfImu)->Name("Estimation/EkfImu");
 
-// one VO frame over textured ground 10 m below: ORB on the left view, stereo search along the
-// rows of the right one, guided matching to the keyframe, PnP
+// one VO frame over textured ground 10 m below: ORB on the left view, guided matching to the
+// keyframe, PnP; every frame tracks (keyframe points from the depth image, arg 0, or by the row
+// search of the right view, arg 1, only when a frame becomes the keyframe)
 void BM_StereoVo(benchmark::State& state) {
   msgs::StereoFrame a, b;
   a.intrinsics.width = 640;
@@ -51,7 +52,13 @@ void BM_StereoVo(benchmark::State& state) {
   b = a;
   b.left = texture(cv::Rect(21, 0, 640, 480)).clone();
   b.right = texture(cv::Rect(26, 0, 640, 480)).clone();
-  StereoVo vo{StereoVoOptions{}};
+  // the depth of a 5 px disparity
+  a.depth = cv::Mat(480, 640, CV_32F, cv::Scalar(a.intrinsics.fx * a.baseline / 5.0));
+  b.depth = a.depth;
+  StereoVoOptions options;
+  options.point_source =
+      state.range(0) == 0 ? VoPointSource::kDepthImage : VoPointSource::kRowSearch;
+  StereoVo vo(options);
   vo.Track(a);
   int inliers = 0;
   for (auto _ : state) {
@@ -60,7 +67,12 @@ void BM_StereoVo(benchmark::State& state) {
   }
   state.counters["inliers"] = inliers;
 }
-BENCHMARK(BM_StereoVo)->Name("Estimation/StereoVo/640x480")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StereoVo)
+    ->Name("Estimation/StereoVo/640x480")
+    ->ArgName("row_search")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace lander::estimation

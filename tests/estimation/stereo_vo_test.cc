@@ -26,6 +26,18 @@ msgs::StereoFrame Frame(const TexturedGround& ground, const Eigen::Isometry3d& T
   return ground.Frame(0.0, T_W_C, Eigen::Isometry3d::Identity(), baseline);
 }
 
+std::string SourceName(const ::testing::TestParamInfo<VoPointSource>& info) {
+  return info.param == VoPointSource::kDepthImage ? "DepthImage" : "RowSearch";
+}
+
+StereoVoOptions WithSource(VoPointSource source) {
+  StereoVoOptions options;
+  options.point_source = source;
+  return options;
+}
+
+class StereoVoSource : public ::testing::TestWithParam<VoPointSource> {};
+
 TEST(StereoVo, OptionsValidation) {
   EXPECT_EQ(StereoVoOptions{}.Validate(), "");
   StereoVoOptions o;
@@ -40,13 +52,16 @@ TEST(StereoVo, OptionsValidation) {
   o = StereoVoOptions{};
   o.search_radius = -1.0;
   EXPECT_NE(o.Validate().find("search_radius"), std::string::npos);
+  o = StereoVoOptions{};
+  o.max_depth_spread = 0.0;
+  EXPECT_NE(o.Validate().find("max_depth_spread"), std::string::npos);
 }
 
 // a 10 m flight at 10 m altitude (twice the paper's 0.5 m/s survey speed at 20 Hz): chaining the
 // keyframe-relative poses must reproduce the travelled distance within 2%
-TEST(StereoVo, RelativeTranslationErrorOverTexturedGroundIsBelowTwoPercent) {
+TEST_P(StereoVoSource, RelativeTranslationErrorOverTexturedGroundIsBelowTwoPercent) {
   const TexturedGround ground(true);
-  StereoVo vo{StereoVoOptions{}};
+  StereoVo vo{WithSource(GetParam())};
   const double step = 0.05;  // m per frame: 1 m/s at 20 Hz
   const int frames = 200;
   Eigen::Isometry3d T_W_Ckf = DownwardCamera({0, 0, 10});  // world pose of the current keyframe
@@ -72,18 +87,18 @@ TEST(StereoVo, RelativeTranslationErrorOverTexturedGroundIsBelowTwoPercent) {
   EXPECT_LT(error, 0.02 * distance);
 }
 
-TEST(StereoVo, TexturelessGroundIsAFailureNotAWrongPose) {
+TEST_P(StereoVoSource, TexturelessGroundIsAFailureNotAWrongPose) {
   const TexturedGround ground(false);
-  StereoVo vo{StereoVoOptions{}};
+  StereoVo vo{WithSource(GetParam())};
   for (int k = 0; k < 5; ++k) {
     const VoResult r = vo.Track(Frame(ground, DownwardCamera({0.025 * k, 0, 10}), 0.12));
     EXPECT_EQ(r.status, VoStatus::kFailed) << r.message;
   }
 }
 
-TEST(StereoVo, RecoversWithANewKeyframeAfterLosingTexture) {
+TEST_P(StereoVoSource, RecoversWithANewKeyframeAfterLosingTexture) {
   const TexturedGround textured(true), blank(false);
-  StereoVo vo{StereoVoOptions{}};
+  StereoVo vo{WithSource(GetParam())};
   EXPECT_EQ(vo.Track(Frame(textured, DownwardCamera({0, 0, 10}), 0.12)).status,
             VoStatus::kNewKeyframe);
   EXPECT_EQ(vo.Track(Frame(blank, DownwardCamera({0.025, 0, 10}), 0.12)).status, VoStatus::kFailed);
@@ -99,6 +114,47 @@ TEST(StereoVo, RecoversWithANewKeyframeAfterLosingTexture) {
   EXPECT_NEAR(r.T_Ckf_C.translation().x(), 0.0, 0.02);
   EXPECT_NEAR(r.T_Ckf_C.translation().z(), 0.0, 0.02);
 }
+
+// the source the frame lacks is a failure with its reason, not a crash or a wrong pose
+TEST_P(StereoVoSource, AFrameWithoutItsPointSourceFails) {
+  const TexturedGround ground(true);
+  StereoVo vo{WithSource(GetParam())};
+  msgs::StereoFrame frame = Frame(ground, DownwardCamera({0, 0, 10}), 0.12);
+  if (GetParam() == VoPointSource::kDepthImage) {
+    frame.depth.release();
+  } else {
+    frame.right.release();
+  }
+  const VoResult r = vo.Track(frame);
+  EXPECT_EQ(r.status, VoStatus::kFailed);
+  EXPECT_NE(r.message.find(GetParam() == VoPointSource::kDepthImage ? "depth" : "right"),
+            std::string::npos)
+      << r.message;
+}
+
+// a keypoint on an occlusion edge has no single depth: a step of 2 m under half the image
+// leaves the keypoints along it without points, the rest keep theirs
+TEST(StereoVo, DepthImageSkipsKeypointsOnOcclusionEdges) {
+  const TexturedGround ground(true);
+  msgs::StereoFrame frame = Frame(ground, DownwardCamera({0, 0, 10}), 0.12);
+  StereoVo flat{WithSource(VoPointSource::kDepthImage)};
+  const VoResult plain = flat.Track(frame);
+  ASSERT_EQ(plain.status, VoStatus::kNewKeyframe) << plain.message;
+  frame.depth(cv::Rect(0, 0, frame.depth.cols / 2, frame.depth.rows)) -= 2.0f;
+  StereoVo stepped{WithSource(VoPointSource::kDepthImage)};
+  const VoResult r = stepped.Track(frame);
+  ASSERT_EQ(r.status, VoStatus::kNewKeyframe) << r.message;
+  EXPECT_EQ(r.features, plain.features);  // the same image: the same keypoints
+  std::printf("  measured: %d of %d keypoints have a point, %d with the step\n",
+              plain.keyframe_points, plain.features, r.keyframe_points);
+  EXPECT_LT(r.keyframe_points, plain.keyframe_points);
+  // the edge's 3 px strip is half a percent of the image; keypoints may crowd there a little
+  EXPECT_GE(r.keyframe_points, 0.97 * plain.keyframe_points);
+}
+
+INSTANTIATE_TEST_SUITE_P(Sources, StereoVoSource,
+                         ::testing::Values(VoPointSource::kDepthImage, VoPointSource::kRowSearch),
+                         SourceName);
 
 }  // namespace
 }  // namespace lander::estimation

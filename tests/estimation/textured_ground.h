@@ -32,13 +32,18 @@ class TexturedGround {
     mixed.convertTo(texture_, CV_8UC1);
   }
 
-  cv::Mat View(const msgs::CameraIntrinsics& K, const Eigen::Isometry3d& T_W_C) const {
+  // the image and, when depth is given, the planar depth (m) of each pixel
+  cv::Mat View(const msgs::CameraIntrinsics& K, const Eigen::Isometry3d& T_W_C,
+               cv::Mat* depth = nullptr) const {
     cv::Mat map_x(K.height, K.width, CV_32F), map_y(K.height, K.width, CV_32F);
+    if (depth != nullptr) depth->create(K.height, K.width, CV_32F);
     for (int v = 0; v < K.height; ++v) {
       for (int u = 0; u < K.width; ++u) {
         const Eigen::Vector3d ray_W =
             T_W_C.linear() * Eigen::Vector3d((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
+        // the ray's z_C is 1: its parameter t is the planar depth
         const double t = -T_W_C.translation().z() / ray_W.z();
+        if (depth != nullptr) depth->at<float>(v, u) = static_cast<float>(t);
         const Eigen::Vector3d p = T_W_C.translation() + t * ray_W;
         map_x.at<float>(v, u) = static_cast<float>((p.x() + 24.0) / 0.02);
         map_y.at<float>(v, u) = static_cast<float>((p.y() + 24.0) / 0.02);
@@ -49,7 +54,8 @@ class TexturedGround {
     return image;
   }
 
-  // the pair seen from a left camera at T_W_C; the right one sits at +baseline along x_C
+  // the pair and the left depth seen from a left camera at T_W_C; the right one sits at
+  // +baseline along x_C
   msgs::StereoFrame Frame(double t, const Eigen::Isometry3d& T_W_C, const Eigen::Isometry3d& T_B_C,
                           double baseline = 0.12) const {
     msgs::StereoFrame frame;
@@ -59,7 +65,7 @@ class TexturedGround {
     frame.T_B_C = T_B_C;
     Eigen::Isometry3d T_C_Cright = Eigen::Isometry3d::Identity();
     T_C_Cright.translation() = Eigen::Vector3d(baseline, 0, 0);
-    frame.left = View(frame.intrinsics, T_W_C);
+    frame.left = View(frame.intrinsics, T_W_C, &frame.depth);
     frame.right = View(frame.intrinsics, T_W_C * T_C_Cright);
     return frame;
   }

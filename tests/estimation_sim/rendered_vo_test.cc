@@ -11,11 +11,14 @@ namespace lander::estimation {
 namespace {
 
 // renders the left camera at 10 m moving 2.5 cm per frame along x_W (0.5 m/s at 20 Hz) and
-// tracks every frame
-std::vector<VoResult> FlyOver(const sim::WorldMjcf& world, int frames) {
+// tracks every frame, with the keyframe points from `source`
+std::vector<VoResult> FlyOver(const sim::WorldMjcf& world, int frames,
+                              VoPointSource source = VoPointSource::kDepthImage) {
   render::TestScene scene = render::MakeScene(world);
   render::StereoRig rig(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
-  StereoVo vo{StereoVoOptions{}};
+  StereoVoOptions options;
+  options.point_source = source;
+  StereoVo vo(options);
   std::vector<VoResult> results;
   for (int k = 0; k < frames; ++k) {
     scene.PlaceLeftCamera(Eigen::Vector3d(0.025 * k, 0.0, 10.0));
@@ -37,8 +40,10 @@ TEST(StereoVoRendered, TexturelessFloorIsAFailureNotAWrongPose) {
   }
 }
 
-TEST(StereoVoRendered, TexturedReliefTracksTheSameMotion) {
-  const std::vector<VoResult> results = FlyOver(render::StereoTestWorld(), 8);
+class StereoVoRenderedSource : public ::testing::TestWithParam<VoPointSource> {};
+
+TEST_P(StereoVoRenderedSource, TexturedReliefTracksTheSameMotion) {
+  const std::vector<VoResult> results = FlyOver(render::StereoTestWorld(), 8, GetParam());
   EXPECT_EQ(results.front().status, VoStatus::kNewKeyframe) << results.front().message;
   for (size_t k = 1; k < results.size(); ++k) {
     ASSERT_EQ(results[k].status, VoStatus::kTracking) << k << ": " << results[k].message;
@@ -49,6 +54,13 @@ TEST(StereoVoRendered, TexturedReliefTracksTheSameMotion) {
     EXPECT_NEAR(t.z(), 0.0, 0.01) << k;
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Sources, StereoVoRenderedSource,
+                         ::testing::Values(VoPointSource::kDepthImage, VoPointSource::kRowSearch),
+                         [](const ::testing::TestParamInfo<VoPointSource>& info) {
+                           return info.param == VoPointSource::kDepthImage ? "DepthImage"
+                                                                           : "RowSearch";
+                         });
 
 }  // namespace
 }  // namespace lander::estimation

@@ -42,11 +42,10 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
   sim::SimOptions sim_options;
   sim_options.seed = options.sim_seed;
   sim::Simulator sim(sim_options, world.mjcf);
-  render::StereoRig rig(sim.model(), sim_options.camera, render::StereoRigOptions{},
-                        options.sim_seed);
-  render::CameraRenderer& renderer = rig.renderer();
-  const int left = renderer.CameraId(sim::mjcf_names::kStereoLeft);
-  const int right = renderer.CameraId(sim::mjcf_names::kStereoRight);
+  // ground-truth depth; the right view only when the vo searches it
+  render::StereoRigOptions rig_options;
+  rig_options.right_view = options.vo.point_source == VoPointSource::kRowSearch;
+  render::StereoRig rig(sim.model(), sim_options.camera, rig_options, options.sim_seed);
   StereoVo vo(options.vo);
 
   SurveyFlight flight;
@@ -80,13 +79,8 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
     if (events.baro) record(SurveyEvent::Kind::kBaro, truth.t).baro = *events.baro;
     if (events.gps) record(SurveyEvent::Kind::kGps, truth.t).gps = *events.gps;
     if (events.camera_due) {
-      msgs::StereoFrame frame;
-      frame.t = truth.t;
-      frame.intrinsics = rig.intrinsics();
-      frame.baseline = rig.baseline();
-      frame.T_B_C = rig.T_B_C();
-      const bool ok = renderer.Render(sim.mutable_data(), left, &frame.left, nullptr).ok() &&
-                      renderer.Render(sim.mutable_data(), right, &frame.right, nullptr).ok();
+      const render::StereoRenderResult rendered = rig.Render(sim.mutable_data(), truth.t);
+      const bool ok = rendered.status.ok();
       ++flight.frames;
       // progress of the long render, for whoever watches the test
       if (flight.frames % 500 == 0)
@@ -95,7 +89,7 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
         ++flight.render_failures;
       } else {
         SurveyEvent& e = record(SurveyEvent::Kind::kVo, truth.t);
-        e.vo = vo.Track(frame);
+        e.vo = vo.Track(rendered.frame);
         Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
         T_W_B.linear() = truth.q_W_B.toRotationMatrix();
         T_W_B.translation() = truth.p_W;

@@ -268,6 +268,24 @@ TEST(Mission, PlannerFailureTriesTheNextSiteByTheSameRule) {
   ExpectWellFormedLog(run.mission());
 }
 
+// a failed site's neighbours share what failed it: the next plan goes farther than the radius
+TEST(Mission, SitesNearAFailedOneAreNotTried) {
+  ScriptedMission run(SmallSurvey());
+  // 7 and its neighbours 8 (1 m away) and 9 (1.9 m) nearest the point; 3 is 6 m away
+  run.sites = {Site(3, {2.0, 1.0, 0.0}), Site(7, {8.0, 3.0, 0.0}), Site(8, {8.0, 2.0, 0.0}),
+               Site(9, {6.1, 3.0, 0.0})};
+  run.failing_sites = {7};
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator({run.t(), OperatorCommand::kLandNearPoint, 0, {8.5, 3.0, 0.0}});
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  EXPECT_EQ(run.mission().chosen_site_id().value_or(-1), 3);
+  ASSERT_EQ(run.plans_requested.size(), 2u);
+  EXPECT_EQ(run.plans_requested[0], run.sites[1].p_W);
+  EXPECT_EQ(run.plans_requested[1], run.sites[0].p_W);
+  EXPECT_TRUE(LogHas(run.mission(), "trying the next site more than 2.0 m away"));
+  ExpectWellFormedLog(run.mission());
+}
+
 TEST(Mission, EverySiteFailingResumesTheSurveyThenReturnsToLaunch) {
   ScriptedMission run(SmallSurvey());
   run.sites = {Site(3, {2.0, 1.0, 0.0}), Site(7, {8.0, 3.0, 0.0})};

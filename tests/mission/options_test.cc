@@ -37,6 +37,8 @@ TEST(MissionOptions, EachBadFieldIsNamed) {
       error([](auto& o) { o.remote_station_W.z() = kNaN; }).rfind("remote_station_W[2] = nan", 0),
       0u);
   EXPECT_EQ(error([](auto& o) { o.max_site_attempts = 0; }).rfind("max_site_attempts = 0", 0), 0u);
+  EXPECT_EQ(error([](auto& o) { o.failed_site_radius = -1.0; }).rfind("failed_site_radius = -1", 0),
+            0u);
   EXPECT_EQ(
       error([](auto& o) { o.energy.climb_efficiency = 2; }).rfind("energy.climb_efficiency = 2", 0),
       0u);

@@ -7,6 +7,7 @@ lander_add_test(perception_test LABEL perception
   SOURCES
     evaluation_test.cc
     flatness_test.cc
+    noisy_depth_test.cc
     options_test.cc
     paper_detector_test.cc
     px4_detector_test.cc

@@ -126,6 +126,20 @@ Columns RandomColumns(const Eigen::Vector2d& origin, int nx, int ny, double cell
   return c;
 }
 
+void AddStereoNoise(cv::Mat& depth, double focal_px, double baseline, double sigma_d,
+                    uint32_t seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> noise(0.0, sigma_d);
+  const double fb = focal_px * baseline;
+  for (int v = 0; v < depth.rows; ++v) {
+    float* z = depth.ptr<float>(v);
+    for (int u = 0; u < depth.cols; ++u) {
+      if (std::isnan(z[u])) continue;
+      z[u] = static_cast<float>(fb / (fb / z[u] + noise(rng)));
+    }
+  }
+}
+
 Eigen::Vector3d PixelToWorld(const msgs::CameraIntrinsics& k, const Eigen::Isometry3d& T_W_C,
                              double u, double v, double d) {
   return T_W_C * Eigen::Vector3d((u - k.cx) / k.fx * d, (v - k.cy) / k.fy * d, d);

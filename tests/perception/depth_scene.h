@@ -55,6 +55,12 @@ cv::Mat RenderDepth(const Scene& scene, const msgs::CameraIntrinsics& k,
 Columns RandomColumns(const Eigen::Vector2d& origin, int nx, int ny, double cell, double max_height,
                       uint32_t seed);
 
+// a stereo camera's depth noise: each valid pixel's disparity f B / z gets independent gaussian
+// noise of sigma_d px and the depth is recomputed from it, so sigma_z ~ z^2 sigma_d / (f B) to
+// first order (focal px, baseline m); seeded, NaN stays NaN. in place
+void AddStereoNoise(cv::Mat& depth, double focal_px, double baseline, double sigma_d,
+                    uint32_t seed);
+
 // the world point of pixel (u, v) with planar depth d
 Eigen::Vector3d PixelToWorld(const msgs::CameraIntrinsics& k, const Eigen::Isometry3d& T_W_C,
                              double u, double v, double d);

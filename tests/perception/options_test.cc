@@ -86,7 +86,8 @@ TEST(PaperDetectorOptions, NegativeThresholdsAreRejectedByName) {
                 {&PaperDetectorOptions::max_slope_deg, "max_slope_deg"},
                 {&PaperDetectorOptions::min_depth, "min_depth"},
                 {&PaperDetectorOptions::dense_cell_size, "dense_cell_size"},
-                {&PaperDetectorOptions::quantisation_min_step, "quantisation_min_step"}};
+                {&PaperDetectorOptions::quantisation_min_step, "quantisation_min_step"},
+                {&PaperDetectorOptions::max_slope_noise_deg, "max_slope_noise_deg"}};
   for (const auto& f : fields) {
     PaperDetectorOptions o;
     o.*f.field = -0.1;
@@ -101,6 +102,11 @@ TEST(PaperDetectorOptions, NegativeThresholdsAreRejectedByName) {
   o = {};
   o.canny_high_step = 0.01;  // below the low step
   EXPECT_TRUE(Names(o.Validate(), "canny_high_step"));
+  o = {};
+  o.max_slope_noise_deg = o.max_slope_deg;  // noise as large as the limit it is to resolve
+  EXPECT_TRUE(Names(o.Validate(), "max_slope_noise_deg"));
+  o.max_slope_noise_deg = 0.0;  // off
+  EXPECT_EQ(o.Validate(), "");
 }
 
 TEST(Px4DetectorOptions, BadFieldsAreRejectedByName) {

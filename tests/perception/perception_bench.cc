@@ -1,6 +1,8 @@
 // Detector/Paper/640x480 and Detector/Px4/640x480: one frame through the whole chain (costmaps,
 // decision map, dense sites, global list insert, clustering of a realistic list), with per-stage
 // counters in ms (the paper's Table I) and the peak extra memory of a cold frame.
+// Detector/Paper/640x480/noisy: the same frame through a stereo camera's noise (0.1 px of
+// disparity, sigma_z ~ 0.2 m at 10 m), where the geometry is estimated at the footprint's scale.
 #include <benchmark/benchmark.h>
 #include <malloc.h>
 #include <sys/wait.h>
@@ -22,6 +24,7 @@ namespace {
 // a rubble field beside open ground, a flat-roofed block and two crates, seen from 10 m
 struct BenchScene {
   FrameInput frame;
+  FrameInput noisy;               // the frame with stereo noise
   std::vector<DenseSite> survey;  // the global list of a 40 x 40 m survey before this frame
 };
 
@@ -39,6 +42,9 @@ const BenchScene& Scene() {
     s.frame.depth = testing::RenderDepth(world, s.frame.intrinsics, s.frame.T_W_C);
     s.frame.vehicle_p_W = s.frame.T_W_C.translation();
     s.frame.footprint_radius = 0.5;
+    s.noisy = s.frame;
+    s.noisy.depth = s.frame.depth.clone();
+    testing::AddStereoNoise(s.noisy.depth, s.frame.intrinsics.fx, 0.12, 0.1, 5);
     // 0.2 m sites over a 40 x 40 m area east of the frame, flat 5 m blocks at random heights
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> block_z(0.0, 3.0);
@@ -68,7 +74,7 @@ double StatusKb(const char* field) {
 // peak extra resident memory (MB) of one cold frame through a fresh pipeline whose list already
 // holds the survey, measured in a forked child: mallopt fixes the mmap threshold there so every
 // large buffer is its own mapping (counted while alive), and clear_refs resets VmHWM
-double PeakExtraMb(const PerceptionOptions& options) {
+double PeakExtraMb(const PerceptionOptions& options, const FrameInput& frame) {
   int fd[2];
   if (pipe(fd) != 0) return -1.0;
   const pid_t pid = fork();
@@ -78,7 +84,7 @@ double PeakExtraMb(const PerceptionOptions& options) {
     pipeline.site_map().Insert(Scene().survey, -1);
     std::ofstream("/proc/self/clear_refs") << "5";
     const double before = StatusKb("VmRSS:");
-    pipeline.Process(Scene().frame);
+    pipeline.Process(frame);
     const double mb = (StatusKb("VmHWM:") - before) / 1024.0;
     if (write(fd[1], &mb, sizeof mb) != sizeof mb) _exit(1);
     _exit(0);
@@ -91,11 +97,12 @@ double PeakExtraMb(const PerceptionOptions& options) {
   return mb;
 }
 
-void RunDetector(benchmark::State& state, DetectorKind kind) {
+void RunDetector(benchmark::State& state, DetectorKind kind, bool noisy = false) {
   const BenchScene& scene = Scene();
+  const FrameInput& frame = noisy ? scene.noisy : scene.frame;
   PerceptionOptions options;
   options.detector = kind;
-  const double peak_mb = PeakExtraMb(options);
+  const double peak_mb = PeakExtraMb(options, frame);
 
   SitePipeline pipeline(options);
   pipeline.site_map().Insert(scene.survey, -1);
@@ -103,7 +110,7 @@ void RunDetector(benchmark::State& state, DetectorKind kind) {
   std::vector<std::string> order;
   PipelineResult last;
   for (auto _ : state) {
-    last = pipeline.Process(scene.frame);
+    last = pipeline.Process(frame);
     for (const StageTime& s : last.timing.stages) {
       if (!stage_ms.count(s.name)) order.push_back(s.name);
       stage_ms[s.name] += s.ms;
@@ -121,13 +128,20 @@ void RunDetector(benchmark::State& state, DetectorKind kind) {
   state.counters["cpu_total"] = cpu_total;
   state.counters["peak_extra_MB"] = peak_mb;
   state.counters["dense_sites"] = static_cast<double>(last.frame.dense.size());
+  state.counters["smoothing_box"] = last.frame.smoothing_box;
   state.counters["list_size"] = static_cast<double>(pipeline.site_map().size());
   state.counters["landing_sites"] = static_cast<double>(last.clusters.sites.size());
 }
 
 void BM_PaperDetector(benchmark::State& state) { RunDetector(state, DetectorKind::kPaper); }
 void BM_Px4Detector(benchmark::State& state) { RunDetector(state, DetectorKind::kPx4); }
+void BM_PaperDetectorNoisy(benchmark::State& state) {
+  RunDetector(state, DetectorKind::kPaper, true);
+}
 BENCHMARK(BM_PaperDetector)->Name("Detector/Paper/640x480")->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperDetectorNoisy)
+    ->Name("Detector/Paper/640x480/noisy")
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Px4Detector)->Name("Detector/Px4/640x480")->Unit(benchmark::kMillisecond);
 
 // a frame over new ground: every dense site is a new list entry (worst case for the list)

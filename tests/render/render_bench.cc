@@ -5,6 +5,8 @@
 #include "render/stereo_rig.h"
 #include "tests/render/test_scene.h"
 #include "tests/render/textured_world.h"
+#include "worlds/generator.h"
+#include "worlds/world_spec.h"
 
 namespace lander::render {
 namespace {
@@ -27,6 +29,33 @@ void BM_StereoPair(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
 }
 BENCHMARK(BM_StereoPair)->Name("Render/StereoPair")->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// one frame as the shipped gt-depth scenarios render it: collapsed_block at 30 m x 30 m with a
+// 0.2 m ground mesh, seen from 10 m; the left view and its depth in one pass, with the right
+// view too (arg 1) or not (arg 0, what a vo on the depth image needs)
+void BM_ScenarioFrame(benchmark::State& state) {
+  worlds::WorldSpec spec = worlds::Preset("collapsed_block");
+  spec.size_x = spec.size_y = 30.0;
+  spec.ground_cell = 0.2;
+  TestScene scene = MakeScene(worlds::Generate(spec).mjcf);
+  scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 10.0));
+  StereoRigOptions options;
+  options.right_view = state.range(0) != 0;
+  options.render.shadows = options.render.reflections = options.render.skybox = false;
+  StereoRig rig(scene.model.get(), scene.camera, options, 0);
+  for (auto _ : state) {
+    StereoRenderResult result = rig.Render(scene.data.get(), 0.0);
+    benchmark::DoNotOptimize(result.frame.depth.data);
+  }
+  state.counters["fps"] = benchmark::Counter(state.iterations(), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_ScenarioFrame)
+    ->Name("Render/ScenarioFrame")
+    ->ArgName("right_view")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 // semi-global matching of one rendered pair with the default options, to metric depth
 void BM_StereoDepth(benchmark::State& state) {

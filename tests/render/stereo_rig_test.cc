@@ -9,6 +9,7 @@
 
 #include "sim/vehicle_mjcf.h"
 #include "tests/render/test_scene.h"
+#include "tests/render/textured_world.h"
 
 namespace lander::render {
 namespace {
@@ -162,6 +163,25 @@ TEST(StereoRig, FramesDoNotShareImageMemory) {
   EXPECT_NE(first.left.data, second.left.data);
   EXPECT_TRUE(SameBytes(first.depth, kept));  // a later frame leaves an earlier one alone
   EXPECT_NEAR(second.depth.at<float>(240, 320), 7.0, 1e-3);
+}
+
+// without right_view the gt modes render the left view alone; the stereo mode needs the pair and
+// renders it anyway
+TEST(StereoRig, RightViewOnlyWhenNeeded) {
+  TestScene scene = MakeScene(StereoTestWorld());
+  scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 10.0));
+  for (DepthMode mode :
+       {DepthMode::kGroundTruth, DepthMode::kGroundTruthNoise, DepthMode::kStereo}) {
+    StereoRigOptions options;
+    options.depth_mode = mode;
+    options.right_view = false;
+    StereoRig rig(scene.model.get(), scene.camera, options, 0);
+    const StereoRenderResult r = rig.Render(scene.data.get(), 0.0);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.frame.right.empty(), mode != DepthMode::kStereo) << static_cast<int>(mode);
+    EXPECT_FALSE(r.frame.left.empty());
+    EXPECT_FALSE(r.frame.depth.empty());
+  }
 }
 
 TEST(StereoRig, ModelWithoutTheRigIsRejected) {

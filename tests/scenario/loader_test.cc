@@ -152,6 +152,20 @@ TEST(ScenarioLoader, WhatTheVehicleKnowsFollowsTheAirframe) {
   EXPECT_EQ(result.scenario->onboard.estimation.initial_yaw, 0.5);
 }
 
+// the right view costs a render per frame: a row-searching vo reads it (and the stereo mode)
+TEST(ScenarioLoader, TheRightViewIsRenderedOnlyWhenSomethingReadsIt) {
+  const auto right_view = [](const std::string& text) {
+    const LoadResult r = LoadScenarioText(text, "s.yaml");
+    EXPECT_TRUE(r.ok()) << All(r);
+    return r.ok() && r.scenario->depth.right_view;
+  };
+  EXPECT_FALSE(right_view("depth: gt\n"));
+  EXPECT_FALSE(right_view("depth: gt_noise\n"));
+  EXPECT_TRUE(right_view("depth: gt\nestimation:\n  vo_points: row_search\n"));
+  EXPECT_FALSE(right_view("estimation:\n  vo_points: row_search\n  use_vo: false\n"));
+  // (the stereo mode renders it whatever right_view says: StereoRig.RightViewOnlyWhenNeeded)
+}
+
 TEST(ScenarioLoader, TriggerKinds) {
   const LoadResult low = LoadScenarioText(
       "mission:\n  trigger:\n    kind: low_battery\n    threshold: 0.25\n", "s.yaml");
@@ -181,6 +195,15 @@ TEST(ScenarioLoader, ReadmeDocumentsEveryKey) {
   ASSERT_FALSE(text.empty());
   for (const std::string& key : SchemaKeys()) {
     EXPECT_THAT(text, HasSubstr("`" + key + "`")) << "scenarios/README.md lacks " << key;
+  }
+  // and each key's row as the schema writes it (type, unit, default, range, meaning): a stale
+  // default is a wrong document. `lander validate --schema` prints the tables to paste
+  std::istringstream rows(SchemaMarkdown());
+  for (std::string row; std::getline(rows, row);) {
+    if (row.rfind("| `", 0) != 0) continue;
+    EXPECT_THAT(text, HasSubstr(row))
+        << "scenarios/README.md has an outdated row; the schema's is\n"
+        << row;
   }
 }
 

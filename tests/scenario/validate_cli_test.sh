@@ -16,6 +16,23 @@ grep -q "^$tmp/broken.yaml:4:10: out of range: camera.width = 8" "$tmp/err" ||
 "$lander" validate "$root/scenarios/windy.yaml" --set wind.sped=4 2> "$tmp/err"
 [ $? -eq 2 ] && grep -q "^--set #1:1:6: unknown key 'wind.sped' (did you mean wind.speed?)$" "$tmp/err" ||
   { echo "bad --set not reported:"; cat "$tmp/err"; exit 1; }
+# a broken world file: the mjcf at its own line (the element's first column), the mesh where the
+# scenario names it; lander run says the same, and writes nothing
+printf '<mujoco>\n  <worldbody>\n    <geom type="plane" size="10 10 1"/>\n    <geom type="box" size="1 1 1" bogus="3"/>\n  </worldbody>\n</mujoco>\n' > "$tmp/bad.xml"
+printf 'world:\n  mjcf:\n    file: bad.xml\n' > "$tmp/mjcf.yaml"
+printf 'solid x\nendsolid\n' > "$tmp/bad.stl"
+printf 'world:\n  mesh:\n    file: bad.stl\n' > "$tmp/mesh.yaml"
+for command in validate "run --out $tmp/out"; do
+  "$lander" $command "$tmp/mjcf.yaml" 2> "$tmp/err" > /dev/null
+  status=$?
+  [ "$status" -eq 2 ] && grep -q "^$tmp/bad.xml:4:5: .*unrecognized attribute: 'bogus'" "$tmp/err" ||
+    { echo "$command, broken mjcf: exit $status"; cat "$tmp/err"; exit 1; }
+  "$lander" $command "$tmp/mesh.yaml" 2> "$tmp/err" > /dev/null
+  status=$?
+  [ "$status" -eq 2 ] && grep -q "^$tmp/mesh.yaml:3:11: world.mesh.file: .*bad.stl" "$tmp/err" ||
+    { echo "$command, broken mesh: exit $status"; cat "$tmp/err"; exit 1; }
+  [ ! -e "$tmp/out" ] || { echo "$command wrote $tmp/out for a broken world"; exit 1; }
+done
 for f in "$root"/scenarios/*.yaml; do
   out=$("$lander" validate "$f" --set wind.speed=2 --set detector=px4) ||
     { echo "$f: does not validate"; exit 1; }

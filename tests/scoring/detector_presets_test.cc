@@ -97,5 +97,35 @@ TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
   EXPECT_GE(results["flat_control"].px4.precision, 0.8);
 }
 
+// the same survey on the depth a real sensor gives: ground truth plus the axial noise model
+// (gt_noise) with the "sim" preset, and semi-global matching of the rendered pair (stereo) with
+// the "real" preset, as in the shipped scenarios rubble_field and collapsed_block_stereo
+TEST(DetectorPresets, PrecisionAndRecallOnNoisyDepth) {
+  std::printf("  | world           | det.  | precision | recall | sites | regions | seen |\n");
+  for (const auto& [mode, preset] : {std::pair{render::DepthMode::kGroundTruthNoise, "sim"},
+                                     std::pair{render::DepthMode::kStereo, "real"}}) {
+    for (const char* name : {"collapsed_block", "rubble_field"}) {
+      worlds::WorldSpec spec = worlds::Preset(name);
+      spec.seed = 1;
+      const worlds::World world = worlds::Generate(spec);
+      SurveyOptions options;
+      options.rig.depth_mode = mode;
+      options.preset = preset;
+      const SurveyResult r = Survey(
+          world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
+          LawnMower(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
+                    Eigen::Vector2d(9.0, 12.0), 10.0),
+          options);
+      const std::string label = std::string(name) + "/" + std::string(render::DepthModeName(mode));
+      Print(label, r);
+      ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;
+      // the paper's detector finds some of the open safe ground through the noise, and its
+      // sites beat dropping them at random on the seen ground
+      EXPECT_GE(r.paper.evaluation.regions_with_site, 1) << label;
+      EXPECT_GT(r.paper.precision, r.seen_safe_fraction) << label;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace lander::scoring

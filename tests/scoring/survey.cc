@@ -1,11 +1,11 @@
 #include "tests/scoring/survey.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "autonomy/perception/site_pipeline.h"
-#include "render/stereo_rig.h"
 #include "sim/mujoco_model.h"
 #include "sim/scoring/safety_grid.h"
 #include "sim/vehicle_mjcf.h"
@@ -49,15 +49,21 @@ std::vector<Eigen::Vector3d> LawnMower(const Eigen::AlignedBox2d& area,
 }
 
 SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& truth_area,
-                    const std::vector<Eigen::Vector3d>& left_camera_positions) {
+                    const std::vector<Eigen::Vector3d>& left_camera_positions,
+                    const SurveyOptions& options) {
   const worlds::GroundTruth truth =
       worlds::GroundTruth::FromWorld(world, truth_area, worlds::GroundTruthOptions{});
   const perception::SafetyGrid grid = SafetyGridFromTruth(truth);
   const double footprint = truth.options().safety.footprint_radius;
 
   render::TestScene scene = CameraScene(world);
-  render::StereoRig rig(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
-  perception::PerceptionOptions paper_options = *perception::Preset("sim");
+  render::StereoRig rig(scene.model.get(), scene.camera, options.rig, 1);
+  const bool exact = options.rig.depth_mode == render::DepthMode::kGroundTruth;
+  std::optional<render::StereoRig> truth_rig;
+  if (!exact) truth_rig.emplace(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
+  const std::optional<perception::PerceptionOptions> preset = perception::Preset(options.preset);
+  if (!preset) throw std::invalid_argument("survey: no preset " + options.preset);
+  perception::PerceptionOptions paper_options = *preset;
   perception::PerceptionOptions px4_options = paper_options;
   px4_options.detector = perception::DetectorKind::kPx4;
   perception::SitePipeline paper(paper_options), px4(px4_options);
@@ -76,7 +82,13 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
     input.footprint_radius = footprint;
     paper.Process(input);
     px4.Process(input);
-    const MarkResult mark = seen.Mark(input.depth, input.intrinsics, input.T_W_C);
+    cv::Mat truth_depth = input.depth;
+    if (truth_rig) {
+      const render::StereoRenderResult gt = truth_rig->Render(scene.data.get(), 0.0);
+      if (!gt.status.ok()) throw std::runtime_error("survey: a gt frame did not render");
+      truth_depth = gt.frame.depth;
+    }
+    const MarkResult mark = seen.Mark(truth_depth, input.intrinsics, input.T_W_C);
     if (mark.status != ScoringStatus::kOk) throw std::runtime_error("survey: " + mark.message);
     ++result.frames;
   }

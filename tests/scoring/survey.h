@@ -1,10 +1,13 @@
-// a downward camera flown over a world on a lawn-mower grid, rendering ground-truth depth, with
-// both landing-site detectors fed every frame and scored against the world's ground truth.
+// a downward camera flown over a world on a lawn-mower grid, rendering depth (ground truth by
+// default, or noisy / stereo-matched), with both landing-site detectors fed every frame and scored
+// against the world's ground truth.
 #pragma once
 
 #include <Eigen/Geometry>
+#include <string>
 #include <vector>
 
+#include "render/stereo_rig.h"
 #include "sim/scoring/detection_score.h"
 #include "sim/world_mjcf.h"
 
@@ -15,8 +18,14 @@ namespace lander::scoring {
 std::vector<Eigen::Vector3d> LawnMower(const Eigen::AlignedBox2d& area,
                                        const Eigen::Vector2d& spacing, double altitude);
 
+// what the detectors see: the rig's depth mode (and its noise or matcher) and the paper's preset
+struct SurveyOptions {
+  render::StereoRigOptions rig;  // gt by default
+  std::string preset = "sim";    // perception::Preset name, for both detectors
+};
+
 struct SurveyResult {
-  DetectionScore paper;  // the paper's detector, "sim" preset
+  DetectionScore paper;  // the paper's detector, options.preset
   DetectionScore px4;    // the PX4 safe landing planner baseline, same preset otherwise
   int frames = 0;
   int paper_sites = 0, px4_sites = 0;
@@ -24,9 +33,12 @@ struct SurveyResult {
   double seen_safe_fraction = 0.0;  // of the seen cells, the safe ones
 };
 
-// the ground truth over truth_area, the vehicle's stereo rig (gt depth) at each position (level,
-// heading east), both detectors through SitePipeline; footprint: the ground truth's
+// the ground truth over truth_area, the vehicle's stereo rig (options.rig's depth) at each
+// position (level, heading east), both detectors through SitePipeline; footprint: the ground
+// truth's. the seen mask is marked from ground-truth depth whatever the rig's mode, so the
+// detectors are scored on the same ground
 SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& truth_area,
-                    const std::vector<Eigen::Vector3d>& left_camera_positions);
+                    const std::vector<Eigen::Vector3d>& left_camera_positions,
+                    const SurveyOptions& options = {});
 
 }  // namespace lander::scoring
