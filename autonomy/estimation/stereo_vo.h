@@ -26,7 +26,7 @@ enum class VoPointSource {
 // 3D points of its own. speed (Estimation/StereoVo/640x480): ORB is most of a frame.
 struct StereoVoOptions {
   VoPointSource point_source = VoPointSource::kDepthImage;
-  int max_features = 800;   // ORB keypoints in the left image
+  int max_features = 800;  // ORB keypoints in the left image
   // ORB's FAST corner threshold, ORB-SLAM2's initial one. lower thresholds find many more
   // candidate corners on the rubble's texture, and sorting them costs more than the rest of a
   // frame (12: 9 ms per 640x480 image, 20: 3.6 ms)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <opencv2/imgproc.hpp>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace lander::perception {
@@ -44,6 +46,25 @@ struct BoxSums {
   }
 };
 
+// for a noise that falls as the box grows: the smallest odd box 2 i + 1, i in [lo, hi], whose
+// noise meets the bound, by bisection, with that noise; the largest (i = hi) when none does
+template <typename NoiseAt, typename Meets>
+std::pair<int, double> SmallestOddBox(int lo, int hi, const NoiseAt& noise_at, const Meets& meets) {
+  double hi_noise = noise_at(2 * hi + 1);
+  if (!meets(hi_noise)) return {2 * hi + 1, hi_noise};
+  while (lo < hi) {
+    const int i = (lo + hi) / 2;
+    const double n = noise_at(2 * i + 1);
+    if (meets(n)) {
+      hi = i;
+      hi_noise = n;
+    } else {
+      lo = i + 1;
+    }
+  }
+  return {2 * hi + 1, hi_noise};
+}
+
 // the smallest odd e < scale.box whose B_e - B_b has a noise of at most rough_step / 4 at the
 // median depth (robust sigma over the sample grid, of the departures over B_b^2: axial noise grows
 // with depth squared); the largest tried when none has
@@ -67,24 +88,10 @@ void ChooseEdgeScale(int rows, int cols, int stride, double rough_step, SurfaceS
     return kMadToSigma * static_cast<double>(*mid);
   };
   const auto meets = [&](double noise) { return kRoughSigmas * noise * z2 <= rough_step; };
-  // it falls as e grows: bisect over e = 2 i + 1, i in [0, hi], for the smallest that meets it
-  int lo = 0, hi = (scale.box - 3) / 2;
-  double hi_noise = noise_at(2 * hi + 1);
-  if (!std::isfinite(hi_noise)) return;
-  if (meets(hi_noise)) {
-    while (lo < hi) {
-      const int i = (lo + hi) / 2;
-      const double n = noise_at(2 * i + 1);
-      if (meets(n)) {
-        hi = i;
-        hi_noise = n;
-      } else {
-        lo = i + 1;
-      }
-    }
-  }
-  scale.edge_box = 2 * hi + 1;
-  scale.edge_noise = hi_noise;
+  const auto [edge_box, edge_noise] = SmallestOddBox(0, (scale.box - 3) / 2, noise_at, meets);
+  if (!std::isfinite(edge_noise)) return;
+  scale.edge_box = edge_box;
+  scale.edge_noise = edge_noise;
 }
 
 }  // namespace
@@ -172,28 +179,9 @@ SurfaceScale ChooseSurfaceScale(const cv::Mat& depth, const SurfaceScaleOptions&
     }
     return SlopeNoise(s, box);
   };
-  // the noise falls as the box grows: bisect for the smallest odd box that meets the bound,
-  // taking the largest when none does
-  int lo = 1, hi = (scale.largest_box - 1) / 2;  // box = 2 i + 1, i in [lo, hi]
-  double hi_noise = noise_at(2 * hi + 1);
-  if (hi_noise > options.max_slope_noise) {
-    scale.box = scale.largest_box;
-    scale.slope_noise = hi_noise;
-    ChooseEdgeScale(rows, cols, stride, options.rough_step, work, scale);
-    return scale;
-  }
-  while (lo < hi) {
-    const int i = (lo + hi) / 2;
-    const double n = noise_at(2 * i + 1);
-    if (n <= options.max_slope_noise) {
-      hi = i;
-      hi_noise = n;
-    } else {
-      lo = i + 1;
-    }
-  }
-  scale.box = 2 * hi + 1;
-  scale.slope_noise = hi_noise;
+  std::tie(scale.box, scale.slope_noise) =
+      SmallestOddBox(1, (scale.largest_box - 1) / 2, noise_at,
+                     [&](double noise) { return noise <= options.max_slope_noise; });
   ChooseEdgeScale(rows, cols, stride, options.rough_step, work, scale);
   return scale;
 }
