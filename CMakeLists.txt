@@ -34,8 +34,11 @@ find_package(benchmark REQUIRED)
 enable_testing()
 include(GoogleTest)
 
+# the order of the house (docs/architecture.md): each layer includes and links only those above it here
+add_subdirectory(core)
 add_subdirectory(autonomy)
+add_subdirectory(sim)
 add_subdirectory(worlds)
 add_subdirectory(render)
-add_subdirectory(sim)
+add_subdirectory(app)
 add_subdirectory(tests)

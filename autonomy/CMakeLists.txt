@@ -1,4 +1,3 @@
-add_subdirectory(core)
 add_subdirectory(msgs)
 add_subdirectory(perception)
 add_subdirectory(control)

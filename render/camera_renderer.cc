@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/validation.h"
 #include "render/frustum_cull.h"
 #include "sim/mujoco_model.h"
 
@@ -15,9 +16,7 @@ namespace {
 
 int CheckedWidth(const mjModel* model, int width, int height, const RenderOptions& options) {
   if (model == nullptr) throw std::invalid_argument("renderer: no model");
-  if (std::string error = options.Validate(); !error.empty()) {
-    throw std::invalid_argument("render options: " + error);
-  }
+  ValidOrThrow(options, "RenderOptions");
   const int off_width = model->vis.global.offwidth, off_height = model->vis.global.offheight;
   if (width < 1 || height < 1 || width > off_width || height > off_height) {
     throw std::invalid_argument("renderer: image " + std::to_string(width) + "x" +

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <opencv2/core.hpp>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::render {
 
@@ -16,7 +16,7 @@ std::string DepthNoiseOptions::Validate() const {
   return "";
 }
 
-void AddAxialNoise(const DepthNoiseOptions& options, sim::RandomStream& stream, cv::Mat* depth) {
+void AddAxialNoise(const DepthNoiseOptions& options, RandomStream& stream, cv::Mat* depth) {
   // one unit normal per pixel, drawn for the whole image at once by opencv's generator seeded
   // from the stream: a per-pixel std::normal_distribution costs 6 ms per 640x480 frame
   cv::RNG rng(stream.Bits());

@@ -3,7 +3,7 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::render {
 
@@ -27,6 +27,6 @@ struct DepthNoiseOptions {
 // adds independent gaussian noise of standard deviation Sigma(z) to every valid pixel of a
 // CV_32F depth image, in place, from a generator `stream` seeds (one draw of it per call); NaN
 // stays NaN
-void AddAxialNoise(const DepthNoiseOptions& options, sim::RandomStream& stream, cv::Mat* depth);
+void AddAxialNoise(const DepthNoiseOptions& options, RandomStream& stream, cv::Mat* depth);
 
 }  // namespace lander::render

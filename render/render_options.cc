@@ -1,6 +1,6 @@
 #include "render/render_options.h"
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::render {
 

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::render {
 namespace {
@@ -22,13 +22,6 @@ int OpenCvMode(StereoMatcherOptions::Mode mode) {
       return cv::StereoSGBM::MODE_HH4;
   }
   return cv::StereoSGBM::MODE_SGBM_3WAY;
-}
-
-const StereoMatcherOptions& Validated(const StereoMatcherOptions& options) {
-  if (std::string error = options.Validate(); !error.empty()) {
-    throw std::invalid_argument("stereo matcher options: " + error);
-  }
-  return options;
 }
 
 void ToGrey(const cv::Mat& image, cv::Mat* grey) {
@@ -66,7 +59,7 @@ std::string StereoMatcherOptions::Validate() const {
 }
 
 StereoMatcher::StereoMatcher(const StereoMatcherOptions& options)
-    : options_(Validated(options)), refiner_(options_.refine) {
+    : options_(ValidOrThrow(options, "StereoMatcherOptions")), refiner_(options_.refine) {
   const int area = options_.block_size * options_.block_size;
   sgbm_ = cv::StereoSGBM::create(options_.min_disparity, options_.num_disparities,
                                  options_.block_size, options_.p1 * area, options_.p2 * area,

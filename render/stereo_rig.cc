@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 #include "render/depth_clip.h"
 #include "sim/mujoco_model.h"
 #include "sim/vehicle_mjcf.h"
@@ -11,18 +11,9 @@
 namespace lander::render {
 namespace {
 
-const StereoRigOptions& Validated(const StereoRigOptions& options) {
-  if (std::string error = options.Validate(); !error.empty()) {
-    throw std::invalid_argument("stereo rig options: " + error);
-  }
-  return options;
-}
-
 const mjModel* CheckedModel(const mjModel* model, const sim::StereoCameraOptions& camera) {
   if (model == nullptr) throw std::invalid_argument("stereo rig: no model");
-  if (std::string error = camera.Validate(); !error.empty()) {
-    throw std::invalid_argument("stereo camera options: " + error);
-  }
+  ValidOrThrow(camera, "StereoCameraOptions");
   return model;
 }
 
@@ -71,7 +62,7 @@ msgs::CameraIntrinsics MujocoIntrinsics(double fovy_deg, int width, int height) 
 
 StereoRig::StereoRig(const mjModel* model, const sim::StereoCameraOptions& camera,
                      const StereoRigOptions& options, uint64_t seed)
-    : options_(Validated(options)),
+    : options_(ValidOrThrow(options, "StereoRigOptions")),
       renderer_(CheckedModel(model, camera), camera.width, camera.height, options.render),
       left_camera_(renderer_.CameraId(sim::mjcf_names::kStereoLeft)),
       right_camera_(renderer_.CameraId(sim::mjcf_names::kStereoRight)),

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "autonomy/msgs/stereo_frame.h"
+#include "core/random_stream.h"
 #include "render/camera_renderer.h"
 #include "render/depth_mode.h"
 #include "render/depth_noise.h"
@@ -14,7 +15,6 @@
 #include "render/render_status.h"
 #include "render/stereo_matcher.h"
 #include "sim/camera_options.h"
-#include "sim/random_stream.h"
 
 namespace lander::render {
 
@@ -72,7 +72,7 @@ class StereoRig {
   double baseline_ = 0.0;
   Eigen::Isometry3d T_B_C_ = Eigen::Isometry3d::Identity();
   StereoMatcher matcher_;
-  sim::RandomStream noise_stream_;
+  RandomStream noise_stream_;
 };
 
 // pinhole intrinsics of a mujoco camera of vertical field of view fovy (deg) drawn into a

@@ -7,17 +7,10 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::render {
 namespace {
-
-const SubpixelRefinerOptions& Validated(const SubpixelRefinerOptions& options) {
-  if (std::string error = options.Validate(); !error.empty()) {
-    throw std::invalid_argument("subpixel refiner options: " + error);
-  }
-  return options;
-}
 
 // d right / dx by the five-point stencil (r[x-2] - 8 r[x-1] + 8 r[x+1] - r[x+2]) / 12, the border
 // replicated: a central difference underestimates the slope of fine texture (by 36% at 4 px per
@@ -50,7 +43,7 @@ std::string SubpixelRefinerOptions::Validate() const {
 }
 
 SubpixelRefiner::SubpixelRefiner(const SubpixelRefinerOptions& options)
-    : options_(Validated(options)) {}
+    : options_(ValidOrThrow(options, "SubpixelRefinerOptions")) {}
 
 void SubpixelRefiner::Refine(const cv::Mat& left, const cv::Mat& right, cv::Mat* disparity) {
   if (options_.iterations <= 0) return;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 std::string FlightControllerOptions::Validate() const {
@@ -24,7 +24,7 @@ std::string FlightControllerOptions::Validate() const {
 FlightController::FlightController(const FlightControllerOptions& options,
                                    const VehicleOptions& vehicle)
     : options_(options), inertia_(vehicle.inertia), mixer_(vehicle) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "FlightControllerOptions");
 }
 
 void FlightController::SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint) {

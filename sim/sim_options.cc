@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 std::string SimOptions::Validate() const {

@@ -18,7 +18,7 @@ namespace lander::sim {
 
 // everything that defines one simulated flight except the world.
 struct SimOptions {
-  uint64_t seed = 0;            // every random stream derives from it (sim::RandomStream)
+  uint64_t seed = 0;            // every random stream derives from it (RandomStream)
   double physics_rate = 500.0;  // Hz, mujoco steps per second; the flight controller runs with it
   double setpoint_rate = 50.0;  // Hz, how often the pilot is asked for a setpoint (<= 100)
   StartPose start;              // where the vehicle rests at t = 0

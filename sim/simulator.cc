@@ -2,15 +2,11 @@
 
 #include <stdexcept>
 
+#include "core/validation.h"
 #include "sim/vehicle_mjcf.h"
 
 namespace lander::sim {
 namespace {
-
-const SimOptions& Validated(const SimOptions& options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
-  return options;
-}
 
 int SensorAddress(const mjModel* m, const char* name) {
   return m->sensor_adr[RequireId(m, mjOBJ_SENSOR, name)];
@@ -19,7 +15,7 @@ int SensorAddress(const mjModel* m, const char* name) {
 }  // namespace
 
 Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
-    : options_(Validated(options)),
+    : options_(ValidOrThrow(options, "SimOptions")),
       model_(LoadMjcf(BuildMjcf(world, options.vehicle, options.camera, options.start,
                                 1.0 / options.physics_rate),
                       world.files, "simulation model")),

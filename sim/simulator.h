@@ -22,7 +22,7 @@
 namespace lander::sim {
 
 // the true state of the vehicle; stays inside sim/ (scoring, tests, the demo pilot).
-struct GroundTruth {
+struct VehicleTruth {
   double t = 0.0;                                 // s
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // m, body origin in W
   Eigen::Quaterniond q_W_B = Eigen::Quaterniond::Identity();
@@ -67,7 +67,7 @@ class Simulator {
   double timestep() const { return model_->opt.timestep; }  // s
   int64_t step_count() const { return step_; }
   const SimOptions& options() const { return options_; }
-  const GroundTruth& truth() const { return truth_; }
+  const VehicleTruth& truth() const { return truth_; }
   const ContactReport& contacts() const { return contacts_.report(); }
   const msgs::BatteryStatus battery() const { return battery_.Status(time()); }
   SimStatus status() const { return status_; }
@@ -105,7 +105,7 @@ class Simulator {
       setpoint_event_;
 
   int64_t step_ = 0;
-  GroundTruth truth_;
+  VehicleTruth truth_;
   SimStatus status_ = SimStatus::kOk;
 };
 

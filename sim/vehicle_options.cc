@@ -1,6 +1,6 @@
 #include "sim/vehicle_options.h"
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 

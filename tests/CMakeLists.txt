@@ -1,6 +1,7 @@
 # lander_bench first: each module's tests folder adds its benchmarks to it
 add_subdirectory(bench)
 add_subdirectory(sim)
+add_subdirectory(fly)
 add_subdirectory(perception)
 add_subdirectory(control)
 add_subdirectory(estimation)

@@ -5,7 +5,6 @@ lander_add_module(worlds
     clutter.cc
     convex_pieces.cc
     debris.cc
-    did_you_mean.cc
     generator.cc
     ground.cc
     ground_truth.cc

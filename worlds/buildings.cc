@@ -19,8 +19,8 @@ Eigen::Quaterniond WallFrame(const Eigen::Vector2d& along) {
 }
 
 // broken wall remains along one side from a to b: segments of random height with gaps
-void AddWallSide(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec,
-                 const Eigen::Vector2d& a, const Eigen::Vector2d& b, const std::string& name) {
+void AddWallSide(Layout& layout, RandomStream& rng, const WorldSpec& spec, const Eigen::Vector2d& a,
+                 const Eigen::Vector2d& b, const std::string& name) {
   const double length = (b - a).norm();
   const Eigen::Vector2d dir = (b - a) / length;
   const Eigen::Quaterniond q = WallFrame(dir);
@@ -71,7 +71,7 @@ void DropSlab(Layout& layout, const std::string& name, const Eigen::Vector2d& xy
 }  // namespace
 
 std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
-  sim::RandomStream rng(spec.seed, "worlds/buildings");
+  RandomStream rng(spec.seed, "worlds/buildings");
   std::vector<Footprint> out;
   for (int b = 0; b < spec.building_count; ++b) {
     Footprint f;

@@ -10,7 +10,7 @@ namespace {
 constexpr double kDeg = M_PI / 180.0;
 
 // a free spot for an object of the given radius, or false when none was found
-bool FreeSpot(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, double radius,
+bool FreeSpot(Layout& layout, RandomStream& rng, const WorldSpec& spec, double radius,
               Eigen::Vector2d* xy) {
   for (int attempt = 0; attempt < 60; ++attempt) {
     *xy = Eigen::Vector2d(Between(rng, -0.5, 0.5) * spec.size_x,
@@ -33,7 +33,7 @@ Solid Moved(Solid s, const Eigen::Vector3d& origin, const Eigen::Quaterniond& q)
   return s;
 }
 
-void AddCar(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int index) {
+void AddCar(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index) {
   Eigen::Vector2d xy;
   if (!FreeSpot(layout, rng, spec, 3.0, &xy)) return;
   Reserve(layout, xy, 2.8);
@@ -68,7 +68,7 @@ void AddCar(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int i
   layout.Drop(car);
 }
 
-void AddTree(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int index) {
+void AddTree(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index) {
   const double length = Between(rng, 4.0, 9.0);
   Eigen::Vector2d xy;
   if (!FreeSpot(layout, rng, spec, 0.5 * length + 2.0, &xy)) return;
@@ -106,7 +106,7 @@ void AddTree(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int 
 }
 
 // a pole with its foot 0.6 m in the ground, standing or leaning
-void AddPole(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int index) {
+void AddPole(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index) {
   Eigen::Vector2d xy;
   if (!FreeSpot(layout, rng, spec, 1.0, &xy)) return;
   Reserve(layout, xy, 0.6);
@@ -123,7 +123,7 @@ void AddPole(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int 
 }
 
 // a free-standing broken wall: stepped segments, footing in the ground, maybe leaning
-void AddBrokenWall(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec, int index) {
+void AddBrokenWall(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index) {
   const double length = Between(rng, 2.0, 7.0);
   Eigen::Vector2d xy;
   if (!FreeSpot(layout, rng, spec, 0.5 * length + 0.5, &xy)) return;
@@ -154,13 +154,13 @@ void AddBrokenWall(Layout& layout, sim::RandomStream& rng, const WorldSpec& spec
 }  // namespace
 
 void AddClutter(Layout& layout, const WorldSpec& spec) {
-  sim::RandomStream cars(spec.seed, "worlds/cars");
+  RandomStream cars(spec.seed, "worlds/cars");
   for (int i = 0; i < spec.car_count; ++i) AddCar(layout, cars, spec, i);
-  sim::RandomStream trees(spec.seed, "worlds/trees");
+  RandomStream trees(spec.seed, "worlds/trees");
   for (int i = 0; i < spec.tree_count; ++i) AddTree(layout, trees, spec, i);
-  sim::RandomStream poles(spec.seed, "worlds/poles");
+  RandomStream poles(spec.seed, "worlds/poles");
   for (int i = 0; i < spec.pole_count; ++i) AddPole(layout, poles, spec, i);
-  sim::RandomStream walls(spec.seed, "worlds/broken_walls");
+  RandomStream walls(spec.seed, "worlds/broken_walls");
   for (int i = 0; i < spec.broken_wall_count; ++i) AddBrokenWall(layout, walls, spec, i);
 }
 

@@ -11,7 +11,7 @@ constexpr double kDeg = M_PI / 180.0;
 
 // a point of a pile: near a building's outline (rubble spills mostly outwards, some lies on the
 // slabs) or around a free pile centre
-Eigen::Vector2d PilePoint(sim::RandomStream& rng, const Footprint& f, double spread) {
+Eigen::Vector2d PilePoint(RandomStream& rng, const Footprint& f, double spread) {
   const double perimeter = 4 * (f.half.x() + f.half.y());
   double s = rng.Uniform() * perimeter;
   Eigen::Vector2d p, n;
@@ -33,7 +33,7 @@ Eigen::Vector2d PilePoint(sim::RandomStream& rng, const Footprint& f, double spr
 }
 
 // a piece lying on its broad face (thin local z up) with some tilt, or tumbled anyhow
-Eigen::Quaterniond PieceAttitude(sim::RandomStream& rng) {
+Eigen::Quaterniond PieceAttitude(RandomStream& rng) {
   const Eigen::Quaterniond yaw(
       Eigen::AngleAxisd(Between(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
   if (Chance(rng, 0.15)) {
@@ -47,7 +47,7 @@ Eigen::Quaterniond PieceAttitude(sim::RandomStream& rng) {
 }
 
 // a box chipped by a few random planes through its corners: a concrete chunk or a stone
-Planes ChippedBox(sim::RandomStream& rng, const Eigen::Vector3d& half) {
+Planes ChippedBox(RandomStream& rng, const Eigen::Vector3d& half) {
   Planes planes = BoxPlanes(half);
   const int chips = IntBetween(rng, 3, 6);
   for (int k = 0; k < chips; ++k) {
@@ -62,7 +62,7 @@ Planes ChippedBox(sim::RandomStream& rng, const Eigen::Vector3d& half) {
 }  // namespace
 
 void AddDebris(Layout& layout, const WorldSpec& spec, const std::vector<Footprint>& buildings) {
-  sim::RandomStream rng(spec.seed, "worlds/debris");
+  RandomStream rng(spec.seed, "worlds/debris");
   const double area = spec.size_x * spec.size_y;
   std::vector<Eigen::Vector2d> piles;
   const int free_piles = static_cast<int>(std::lround(spec.debris_pile_density * area / 100.0));

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::worlds {
 
@@ -66,7 +66,7 @@ Ground MakeGround(const WorldSpec& spec) {
   std::vector<double> z(static_cast<size_t>(rows) * cols, 0.0);
 
   // mounds: smooth raised-cosine bumps of random radius and height, slightly elongated
-  sim::RandomStream rng(spec.seed, "worlds/ground/mounds");
+  RandomStream rng(spec.seed, "worlds/ground/mounds");
   const int mounds =
       static_cast<int>(std::lround(spec.mound_density * spec.size_x * spec.size_y / 100.0));
   for (int k = 0; k < mounds; ++k) {
@@ -93,7 +93,7 @@ Ground MakeGround(const WorldSpec& spec) {
   }
 
   // fine noise: random values on a 0.4 m lattice, bilinear between, plus per-sample jitter
-  sim::RandomStream noise(spec.seed, "worlds/ground/noise");
+  RandomStream noise(spec.seed, "worlds/ground/noise");
   const double lattice = 0.4;
   const int lc = static_cast<int>(spec.size_x / lattice) + 2,
             lr = static_cast<int>(spec.size_y / lattice) + 2;

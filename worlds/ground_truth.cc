@@ -3,7 +3,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 #include "sim/mujoco_model.h"
 #include "worlds/height_map.h"
 #include "worlds/world_document.h"

@@ -6,7 +6,7 @@
 #include <map>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 #include "worlds/convex_pieces.h"
 #include "worlds/ground.h"
 #include "worlds/materials.h"

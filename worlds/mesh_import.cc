@@ -9,7 +9,7 @@
 #include <fstream>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::worlds {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "worlds/number_text.h"
+#include "core/number_text.h"
 
 namespace lander::worlds {
 namespace {

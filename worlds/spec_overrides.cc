@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <variant>
 
-#include "worlds/did_you_mean.h"
+#include "core/did_you_mean.h"
 #include "worlds/world_spec.h"
 
 namespace lander::worlds {

@@ -5,7 +5,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 #include "worlds/materials.h"
 
 namespace lander::worlds {
@@ -13,7 +13,7 @@ namespace {
 
 // one tileable octave: cells x cells random values, cubic-interpolated to size x size with
 // wrap-around borders so the texture repeats without seams. cells_y may differ (streaks)
-cv::Mat Octave(sim::RandomStream& rng, int size, int cells_x, int cells_y) {
+cv::Mat Octave(RandomStream& rng, int size, int cells_x, int cells_y) {
   cv::Mat grid(cells_y, cells_x, CV_32F);
   for (int r = 0; r < cells_y; ++r) {
     for (int c = 0; c < cells_x; ++c) grid.at<float>(r, c) = static_cast<float>(rng.Uniform());
@@ -29,8 +29,7 @@ cv::Mat Octave(sim::RandomStream& rng, int size, int cells_x, int cells_y) {
   return big(cv::Rect(pad * size / cells_x, pad * size / cells_y, size, size)).clone();
 }
 
-cv::Mat Noise(sim::RandomStream& rng, int size,
-              std::initializer_list<std::pair<int, float>> bands) {
+cv::Mat Noise(RandomStream& rng, int size, std::initializer_list<std::pair<int, float>> bands) {
   cv::Mat sum = cv::Mat::zeros(size, size, CV_32F);
   for (const auto& [texels, weight] : bands) {
     const int cells = std::max(1, size / texels);
@@ -52,7 +51,7 @@ cv::Mat Stretch(const cv::Mat& m, float low) {
 }  // namespace
 
 std::string NoiseTexturePng(uint64_t seed, const std::string& name, TextureStyle style, int size) {
-  sim::RandomStream rng(seed, "worlds/texture/" + name);
+  RandomStream rng(seed, "worlds/texture/" + name);
   cv::Mat v;
   switch (style) {
     case TextureStyle::kGrain:

@@ -2,8 +2,8 @@
 
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
-#include "worlds/did_you_mean.h"
+#include "core/did_you_mean.h"
+#include "core/validation.h"
 
 namespace lander::worlds {
 namespace {

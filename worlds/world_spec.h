@@ -9,7 +9,7 @@ namespace lander::worlds {
 // what a procedural rubble world contains. the area is centred on the world origin, which is the
 // launch point on the ground; a clear flat pad is kept around it. same spec ⇒ same world bytes.
 struct WorldSpec {
-  uint64_t seed = 0;  // every random draw derives from it (sim::RandomStream per part of the world)
+  uint64_t seed = 0;  // every random draw derives from it (RandomStream per part of the world)
 
   // area and ground
   double size_x = 60.0;            // m, extent along x (east), centred on the origin

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numeric>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::control {
 

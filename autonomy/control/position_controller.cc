@@ -5,14 +5,10 @@
 #include <stdexcept>
 
 #include "autonomy/control/flatness.h"
+#include "core/validation.h"
 
 namespace lander::control {
 namespace {
-
-const ControllerOptions& Validated(const ControllerOptions& options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
-  return options;
-}
 
 bool IsFinite(const msgs::StateEstimate& e) {
   return std::isfinite(e.t) && e.p_W.allFinite() && e.v_W.allFinite() &&
@@ -40,7 +36,7 @@ std::string_view ToString(ControlMode mode) {
 }
 
 PositionController::PositionController(const ControllerOptions& options)
-    : options_(Validated(options)),
+    : options_(ValidOrThrow(options, "ControllerOptions")),
       mpc_(options.mpc),
       observer_(options.disturbance, options.mpc.time_constant),
       touchdown_(options.landing.touchdown) {}

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "autonomy/control/axis_model.h"
+#include "core/validation.h"
 
 namespace lander::control {
 namespace {
@@ -70,7 +71,7 @@ PositionMpc::PositionMpc(const MpcOptions& options)
     : options_(options),
       blocks_(static_cast<int>(options.block_lengths.size())),
       steps_(options.HorizonSteps()) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "MpcOptions");
   block_start_.resize(blocks_);
   for (int j = 0, k = 0; j < blocks_; k += options.block_lengths[j], ++j) block_start_[j] = k;
 

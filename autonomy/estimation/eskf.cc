@@ -6,6 +6,7 @@
 
 #include "autonomy/estimation/chi_square.h"
 #include "autonomy/estimation/so3.h"
+#include "core/validation.h"
 
 namespace lander::estimation {
 namespace {
@@ -18,9 +19,7 @@ constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15, kPkf = 
 
 }  // namespace
 
-Eskf::Eskf(const EskfOptions& options) : options_(options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
-}
+Eskf::Eskf(const EskfOptions& options) : options_(options) { ValidOrThrow(options, "EskfOptions"); }
 
 void Eskf::Initialize(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,
                       const Eigen::Quaterniond& q_W_B) {

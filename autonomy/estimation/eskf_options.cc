@@ -1,6 +1,6 @@
 #include "autonomy/estimation/eskf_options.h"
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::estimation {
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::estimation {
 namespace {}  // namespace
@@ -22,7 +22,7 @@ std::string StateEstimatorOptions::Validate() const {
 StateEstimator::StateEstimator(const StateEstimatorOptions& options,
                                const Eigen::Vector3d& start_p_W)
     : options_(options), start_p_W_(start_p_W), eskf_(options.eskf), vo_(options.vo) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "StateEstimatorOptions");
 }
 
 void StateEstimator::Initialize(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,

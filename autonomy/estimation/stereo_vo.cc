@@ -10,8 +10,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
 #include "autonomy/estimation/row_match.h"
+#include "core/validation.h"
 
 namespace lander::estimation {
 namespace {
@@ -64,7 +64,7 @@ std::string StereoVoOptions::Validate() const {
 }
 
 StereoVo::StereoVo(const StereoVoOptions& options) : options_(options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "StereoVoOptions");
   orb_ = cv::ORB::create(options.max_features, 1.2f, options.pyramid_levels, 31, 0, 2,
                          cv::ORB::HARRIS_SCORE, 31, options.fast_threshold);
 }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::mapping {
 
@@ -28,7 +28,7 @@ std::string OccupancyMapOptions::Validate() const {
 }
 
 OccupancyMap::OccupancyMap(const OccupancyMapOptions& options) : options_(options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "OccupancyMapOptions");
   tree_ = std::make_unique<octomap::OcTree>(options.resolution);
   tree_->setProbHit(options.probability_hit);
   tree_->setProbMiss(options.probability_miss);

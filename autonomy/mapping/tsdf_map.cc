@@ -13,7 +13,7 @@
 #include <mutex>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::mapping {
 
@@ -44,7 +44,7 @@ struct TsdfMap::Volume {
 };
 
 TsdfMap::TsdfMap(const TsdfMapOptions& options) : options_(options) {
-  if (std::string error = options.Validate(); !error.empty()) throw std::invalid_argument(error);
+  ValidOrThrow(options, "TsdfMapOptions");
   volume_ = std::make_unique<Volume>(options);
 }
 

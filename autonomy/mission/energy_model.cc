@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::mission {
 

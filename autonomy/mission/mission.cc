@@ -6,15 +6,10 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/validation.h"
+
 namespace lander::mission {
 namespace {
-
-const MissionOptions& Validated(const MissionOptions& options) {
-  if (std::string e = options.Validate(); !e.empty()) {
-    throw std::invalid_argument("MissionOptions: " + e);
-  }
-  return options;
-}
 
 std::string Format(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buffer[160];
@@ -51,7 +46,9 @@ MissionCommand Command(MissionCommand::Kind kind) {
 
 Mission::Mission(const MissionOptions& options, const Eigen::Vector3d& launch_W,
                  MissionServices services)
-    : options_(Validated(options)), launch_W_(launch_W), services_(std::move(services)) {
+    : options_(ValidOrThrow(options, "MissionOptions")),
+      launch_W_(launch_W),
+      services_(std::move(services)) {
   if (!services_.plan) throw std::invalid_argument("Mission: no plan service");
   if (!launch_W.allFinite()) throw std::invalid_argument("Mission: non-finite launch point");
   // straight up to the survey altitude (clear of what stands around the launch point), across

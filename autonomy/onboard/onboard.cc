@@ -6,16 +6,10 @@
 
 #include "autonomy/perception/frame.h"
 #include "autonomy/planning/landing_planner.h"
+#include "core/validation.h"
 
 namespace lander::onboard {
 namespace {
-
-const OnboardOptions& Validated(const OnboardOptions& options) {
-  if (std::string e = options.Validate(); !e.empty()) {
-    throw std::invalid_argument("OnboardOptions: " + e);
-  }
-  return options;
-}
 
 perception::PerceptionOptions WithLayers(perception::PerceptionOptions perception, bool keep) {
   if (keep) {
@@ -53,7 +47,7 @@ double DetectorTiming::MedianWallMs() const { return Median(wall_ms); }
 double DetectorTiming::MedianCpuMs() const { return Median(cpu_ms); }
 
 Onboard::Onboard(const OnboardOptions& options, const Eigen::Vector3d& start_p_W)
-    : options_(Validated(options)),
+    : options_(ValidOrThrow(options, "OnboardOptions")),
       start_p_W_(start_p_W),
       estimator_(options.estimation,
                  start_p_W + options.control.landing.gear_height * Eigen::Vector3d::UnitZ()),

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 

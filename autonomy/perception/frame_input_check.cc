@@ -1,8 +1,8 @@
 #include <cmath>
 #include <string>
 
-#include "autonomy/core/validation.h"
 #include "autonomy/perception/detector.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 

@@ -12,17 +12,12 @@
 #include "autonomy/perception/depth_accuracy.h"
 #include "autonomy/perception/energy.h"
 #include "autonomy/perception/flatness.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 namespace {
 
 size_t Bytes(const cv::Mat& m) { return m.total() * m.elemSize(); }
-
-const PaperDetectorOptions& Checked(const PaperDetectorOptions& options) {
-  if (const std::string error = options.Validate(); !error.empty())
-    throw std::invalid_argument("PaperDetectorOptions: " + error);
-  return options;
-}
 
 // a display copy of a map with NaN wherever the depth is invalid
 cv::Mat MaskedCopy(const cv::Mat& map, const cv::Mat& valid, double a = 1.0, double b = 0.0) {
@@ -34,7 +29,8 @@ cv::Mat MaskedCopy(const cv::Mat& map, const cv::Mat& valid, double a = 1.0, dou
 
 }  // namespace
 
-PaperDetector::PaperDetector(const PaperDetectorOptions& options) : options_(Checked(options)) {}
+PaperDetector::PaperDetector(const PaperDetectorOptions& options)
+    : options_(ValidOrThrow(options, "PaperDetectorOptions")) {}
 
 FrameResult PaperDetector::Detect(const FrameInput& input) {
   FrameResult result;

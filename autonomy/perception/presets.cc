@@ -1,8 +1,8 @@
 #include "autonomy/perception/presets.h"
 
-#include "autonomy/core/validation.h"
 #include "autonomy/perception/paper_detector.h"
 #include "autonomy/perception/px4_detector.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 

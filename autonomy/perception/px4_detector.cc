@@ -6,15 +6,10 @@
 #include <stdexcept>
 
 #include "autonomy/perception/stage_timer.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 namespace {
-
-const Px4DetectorOptions& Checked(const Px4DetectorOptions& options) {
-  if (const std::string error = options.Validate(); !error.empty())
-    throw std::invalid_argument("Px4DetectorOptions: " + error);
-  return options;
-}
 
 // shifts a row-major n x n grid by (dx, dy) cells: new(i, j) = old(i + dx, j + dy), fill outside
 template <class T>
@@ -48,7 +43,8 @@ cv::Mat NorthUp(const std::vector<T>& grid, int n, const std::vector<int>* count
 
 }  // namespace
 
-Px4Detector::Px4Detector(const Px4DetectorOptions& options) : options_(Checked(options)) {
+Px4Detector::Px4Detector(const Px4DetectorOptions& options)
+    : options_(ValidOrThrow(options, "Px4DetectorOptions")) {
   // Grid::resize: ceil(grid_size / cell_size) cells a side
   n_ = static_cast<int>(std::ceil(options_.grid_size / options_.cell_size - 1e-9));
   Reset();

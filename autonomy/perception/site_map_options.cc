@@ -1,6 +1,6 @@
 #include "autonomy/perception/site_map_options.h"
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::perception {
 

@@ -2,19 +2,14 @@
 
 #include <stdexcept>
 
+#include "core/validation.h"
+
 namespace lander::perception {
-namespace {
-
-const PerceptionOptions& Checked(const PerceptionOptions& options) {
-  if (const std::string error = options.Validate(); !error.empty())
-    throw std::invalid_argument("PerceptionOptions: " + error);
-  return options;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 SitePipeline::SitePipeline(const PerceptionOptions& options)
-    : detector_(MakeDetector(Checked(options))), site_map_(options.sites) {}
+    : detector_(MakeDetector(ValidOrThrow(options, "PerceptionOptions"))),
+      site_map_(options.sites) {}
 
 PipelineResult SitePipeline::Process(const FrameInput& input) {
   PipelineResult result;

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::planning {
 

@@ -7,8 +7,8 @@
 #include <memory>
 #include <sstream>
 
-#include "autonomy/core/validation.h"
 #include "autonomy/planning/path_pruning.h"
+#include "core/validation.h"
 
 namespace lander::planning {
 namespace {

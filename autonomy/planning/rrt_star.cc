@@ -14,8 +14,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "autonomy/core/validation.h"
 #include "autonomy/planning/seeded_rrt_star.h"
+#include "core/validation.h"
 
 namespace lander::planning {
 namespace {

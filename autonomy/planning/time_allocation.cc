@@ -5,7 +5,7 @@
 #include <limits>
 #include <nlopt.hpp>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::planning {
 

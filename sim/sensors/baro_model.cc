@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 
@@ -19,9 +19,7 @@ std::string BaroOptions::Validate() const {
 
 BaroModel::BaroModel(const BaroOptions& options, uint64_t seed)
     : options_(options), random_(seed, "baro") {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "BaroOptions");
 }
 
 msgs::BaroSample BaroModel::Measure(double t, double true_altitude_m) {

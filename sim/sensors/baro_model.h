@@ -5,7 +5,7 @@
 #include <string>
 
 #include "autonomy/msgs/baro_sample.h"
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::sim {
 

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 
@@ -40,9 +40,7 @@ std::string BatteryOptions::Validate() const {
 }
 
 BatteryModel::BatteryModel(const BatteryOptions& options) : options_(options) {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "BatteryOptions");
 }
 
 double BatteryModel::RotorPower(double thrust_N, const BatteryOptions& options) {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 
@@ -20,9 +20,7 @@ std::string GpsOptions::Validate() const {
 
 GpsModel::GpsModel(const GpsOptions& options, uint64_t seed)
     : options_(options), random_(seed, "gps") {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "GpsOptions");
 }
 
 msgs::GpsFix GpsModel::Measure(double t, const Eigen::Vector3d& p_W_true) {

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "autonomy/msgs/gps_fix.h"
-#include "sim/random_stream.h"
-#include "sim/time_window.h"
+#include "core/random_stream.h"
+#include "core/time_window.h"
 
 namespace lander::sim {
 

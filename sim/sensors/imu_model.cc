@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 namespace {
@@ -43,9 +43,7 @@ std::string ImuOptions::Validate() const {
 
 ImuModel::ImuModel(const ImuOptions& options, uint64_t seed)
     : options_(options), random_(seed, "imu") {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "ImuOptions");
   accel_bias_ = options_.accel_bias_initial_sigma * GaussianVector(random_);
   gyro_bias_ = options_.gyro_bias_initial_sigma * GaussianVector(random_);
 }

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "autonomy/msgs/imu_sample.h"
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::sim {
 

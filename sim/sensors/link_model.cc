@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 
@@ -13,9 +13,7 @@ std::string LinkOptions::Validate() const {
 }
 
 LinkModel::LinkModel(const LinkOptions& options) : options_(options) {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "LinkOptions");
 }
 
 msgs::LinkStatus LinkModel::Status(double t) const {

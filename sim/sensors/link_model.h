@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "autonomy/msgs/link_status.h"
-#include "sim/time_window.h"
+#include "core/time_window.h"
 
 namespace lander::sim {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "autonomy/core/validation.h"
+#include "core/validation.h"
 
 namespace lander::sim {
 
@@ -25,9 +25,7 @@ std::string WindOptions::Validate() const {
 
 WindModel::WindModel(const WindOptions& options, uint64_t seed)
     : options_(options), random_(seed, "wind") {
-  if (std::string error = options_.Validate(); !error.empty()) {
-    throw std::invalid_argument(error);
-  }
+  ValidOrThrow(options_, "WindOptions");
   gust_sigma_ = options_.gust_intensity * options_.steady_W.norm();
   // start stationary, so the gust statistics do not depend on how long the run has been going
   for (int i = 0; i < 3; ++i) gust_W_[i] = gust_sigma_ * random_.Gaussian();

@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::sim {
 

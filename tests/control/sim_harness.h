@@ -11,7 +11,7 @@
 
 namespace lander::control::testing {
 
-inline msgs::StateEstimate FromTruth(const sim::GroundTruth& truth) {
+inline msgs::StateEstimate FromTruth(const sim::VehicleTruth& truth) {
   msgs::StateEstimate estimate;
   estimate.t = truth.t;
   estimate.p_W = truth.p_W;

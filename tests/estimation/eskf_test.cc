@@ -31,7 +31,7 @@ struct FilterRun {
         eskf(EskfOptions{}) {
     const TruePose s0 = SyntheticFlight(0.0);
     // start from the truth perturbed by the initial sigmas, as a real initialisation would be
-    sim::RandomStream init(seed, "init");
+    RandomStream init(seed, "init");
     const EskfOptions o;
     const Eigen::Vector3d dp = o.initial_position_sigma *
                                Eigen::Vector3d(init.Gaussian(), init.Gaussian(), init.Gaussian());

@@ -4,7 +4,7 @@
 
 #include "autonomy/estimation/eskf.h"
 #include "autonomy/estimation/stereo_vo.h"
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::estimation {
 namespace {
@@ -38,7 +38,7 @@ void BM_StereoVo(benchmark::State& state) {
   a.baseline = 0.12;
   // a random texture; the right view and the next frame are shifted copies (5 px disparity)
   cv::Mat noise(480, 700, CV_32F);
-  sim::RandomStream random(1, "bench");
+  RandomStream random(1, "bench");
   for (int r = 0; r < noise.rows; ++r) {
     for (int c = 0; c < noise.cols; ++c)
       noise.at<float>(r, c) = static_cast<float>(random.Gaussian());

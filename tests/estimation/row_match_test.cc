@@ -4,7 +4,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::estimation {
 namespace {
@@ -17,7 +17,7 @@ struct Pair {
 
 Pair Shifted(double disparity) {
   cv::Mat noise(120, 200, CV_32F);
-  sim::RandomStream random(3, "row_match");
+  RandomStream random(3, "row_match");
   for (int r = 0; r < noise.rows; ++r) {
     for (int c = 0; c < noise.cols; ++c)
       noise.at<float>(r, c) = static_cast<float>(random.Gaussian());

@@ -8,7 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "autonomy/msgs/stereo_frame.h"
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::estimation::testing {
 
@@ -18,7 +18,7 @@ class TexturedGround {
     constexpr int kSize = 2400;  // texels over 48 m: 2 cm each
     texture_ = cv::Mat(kSize, kSize, CV_8UC1, cv::Scalar(128));
     if (!textured) return;
-    sim::RandomStream random(42, "texture");
+    RandomStream random(42, "texture");
     cv::Mat noise(kSize, kSize, CV_32F);
     for (int r = 0; r < kSize; ++r) {
       for (int c = 0; c < kSize; ++c) noise.at<float>(r, c) = static_cast<float>(random.Gaussian());

@@ -3,7 +3,7 @@ lander_add_test(estimation_sim_test LABEL estimation
   SOURCES
     survey_flight.cc
     survey_test.cc
-  DEPS lander::estimation lander::sim lander::render lander::worlds)
+  DEPS lander::estimation lander::sim lander::fly lander::render lander::worlds)
 
 lander_add_test(estimation_rendered_vo_test LABEL estimation
   SOURCES rendered_vo_test.cc

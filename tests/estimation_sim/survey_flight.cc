@@ -5,8 +5,8 @@
 #include <memory>
 #include <stdexcept>
 
+#include "app/fly/demo_pilot.h"
 #include "render/stereo_rig.h"
-#include "sim/demo_pilot.h"
 #include "sim/simulator.h"
 #include "sim/vehicle_mjcf.h"
 #include "worlds/generator.h"
@@ -53,13 +53,13 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
   const double mass = sim_options.vehicle.mass;
   const double yaw = sim_options.start.yaw;
   // take-off straight up, hover, then the survey at its own (slower) speed
-  sim::DemoPilotOptions climb_options;
+  fly::DemoPilotOptions climb_options;
   climb_options.cruise_speed = options.climb_speed;
-  sim::DemoPilotOptions survey_options;
+  fly::DemoPilotOptions survey_options;
   survey_options.cruise_speed = options.survey_speed;
   const Eigen::Vector3d hover_W(0.0, 0.0, options.altitude);
   const std::vector<Eigen::Vector3d> route = LawnMower(options);
-  std::unique_ptr<sim::DemoPilot> pilot;
+  std::unique_ptr<fly::DemoPilot> pilot;
   bool surveying = false;
   double hover_reached = -1.0;
 
@@ -73,7 +73,7 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
   const double dt_setpoint = 1.0 / sim_options.setpoint_rate;
   while (sim.status() == sim::SimStatus::kOk) {
     const sim::StepEvents events = sim.Step();
-    const sim::GroundTruth& truth = sim.truth();
+    const sim::VehicleTruth& truth = sim.truth();
     if (surveying && truth.t >= flight.survey_end) break;
     if (events.imu) record(SurveyEvent::Kind::kImu, truth.t).imu = *events.imu;
     if (events.baro) record(SurveyEvent::Kind::kBaro, truth.t).baro = *events.baro;
@@ -98,13 +98,13 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
     }
     if (events.setpoint_due && truth.t >= options.rest_time) {
       if (!pilot) {
-        pilot = std::make_unique<sim::DemoPilot>(climb_options, mass,
+        pilot = std::make_unique<fly::DemoPilot>(climb_options, mass,
                                                  std::vector<Eigen::Vector3d>{hover_W}, yaw);
       }
       if (!surveying && hover_reached < 0.0 && !std::isnan(pilot->reached_at()[0]))
         hover_reached = truth.t;
       if (!surveying && hover_reached >= 0.0 && truth.t >= hover_reached + options.hover_time) {
-        pilot = std::make_unique<sim::DemoPilot>(survey_options, mass, route, yaw);
+        pilot = std::make_unique<fly::DemoPilot>(survey_options, mass, route, yaw);
         surveying = true;
         flight.survey_start = truth.t;
         flight.survey_end = truth.t + options.survey_duration;

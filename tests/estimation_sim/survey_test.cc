@@ -8,7 +8,7 @@
 #include <optional>
 
 #include "autonomy/estimation/state_estimator.h"
-#include "sim/time_window.h"
+#include "core/time_window.h"
 #include "tests/estimation_sim/survey_flight.h"
 
 namespace lander::estimation {
@@ -31,7 +31,7 @@ struct Replay {
 // exactly as sim::GpsModel does with GpsOptions::dropouts (it draws the noise of every fix
 // either way, so the fixes outside the window are the ones the simulator would give)
 Replay ReplayFlight(const SurveyFlight& flight, bool use_gps,
-                    std::optional<sim::TimeWindow> dropout = {}) {
+                    std::optional<TimeWindow> dropout = {}) {
   const SurveyEvent& first = flight.events.front();
   StateEstimator estimator(StateEstimatorOptions{}, first.true_p_W);
   Replay r;
@@ -155,7 +155,7 @@ TEST(EstimationSim, LawnMowerSurveyOverRubble) {
   EXPECT_GT(fused.last_vo_fused, flight.survey_end - 1.0);
 
   // a 30 s gps dropout in the middle of the survey: imu + vo + baro carry on
-  const sim::TimeWindow dropout{flight.survey_start + 45.0, flight.survey_start + 75.0};
+  const TimeWindow dropout{flight.survey_start + 45.0, flight.survey_start + 75.0};
   const Replay dropped = ReplayFlight(flight, true, dropout);
   std::printf(
       "  measured: 30 s gps dropout: largest error inside %.3f m, at its end %.3f m; rmse over "

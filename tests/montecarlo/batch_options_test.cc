@@ -1,8 +1,8 @@
-#include "sim/montecarlo/batch_options.h"
+#include "app/montecarlo/batch_options.h"
 
 #include <gtest/gtest.h>
 
-#include "sim/montecarlo/batch_plan.h"
+#include "app/montecarlo/batch_plan.h"
 
 namespace lander::montecarlo {
 namespace {

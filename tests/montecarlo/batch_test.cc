@@ -1,6 +1,6 @@
 // lander mc batches run in-process against fake_episode (a stand-in for `lander run` that writes
 // result.json from the seed, or crashes, hangs or rejects its input on listed seeds)
-#include "sim/montecarlo/batch.h"
+#include "app/montecarlo/batch.h"
 
 #include <gtest/gtest.h>
 
@@ -9,9 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "sim/montecarlo/episode_record.h"
-#include "sim/montecarlo/results_log.h"
-#include "sim/montecarlo/statistics.h"
+#include "app/montecarlo/episode_record.h"
+#include "app/montecarlo/results_log.h"
+#include "app/montecarlo/statistics.h"
 
 namespace lander::montecarlo {
 namespace {

@@ -20,8 +20,8 @@
 #include <thread>
 #include <vector>
 
-#include "sim/montecarlo/episode_record.h"
-#include "sim/montecarlo/results_log.h"
+#include "app/montecarlo/episode_record.h"
+#include "app/montecarlo/results_log.h"
 
 namespace lander::montecarlo {
 namespace {

@@ -1,4 +1,4 @@
-#include "sim/montecarlo/statistics.h"
+#include "app/montecarlo/statistics.h"
 
 #include <gtest/gtest.h>
 

@@ -75,7 +75,7 @@ BENCHMARK(BM_StereoDepth)->Name("Render/StereoDepth")->Unit(benchmark::kMillisec
 // the gt_noise model over a full 640x480 depth image
 void BM_DepthNoise(benchmark::State& state) {
   const cv::Mat depth(480, 640, CV_32F, cv::Scalar(10.0f));
-  sim::RandomStream stream(0, "bench");
+  RandomStream stream(0, "bench");
   for (auto _ : state) {
     cv::Mat noisy = depth.clone();
     AddAxialNoise(DepthNoiseOptions{}, stream, &noisy);

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::render {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 // whole image shifted by `shift` px along x; right(x) = pattern(x + d) makes left(x) =
 // right(x - d), a pair of disparity d
 cv::Mat Pattern(double shift) {
-  sim::RandomStream stream(9, "matcher_test.pattern");
+  RandomStream stream(9, "matcher_test.pattern");
   struct Wave {
     double kx, ky, phase, amplitude;
   };

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/random_stream.h"
+#include "core/random_stream.h"
 
 namespace lander::render {
 namespace {
@@ -18,7 +18,7 @@ constexpr double kTextureMetres = 4.0;  // one repetition covers this many metre
 
 // value noise: random grids of 8..128 cells per side, upsampled smoothly and summed with equal
 // weight, so features from ~3 cm to ~50 cm are all present; stretched to the full grey range
-cv::Mat NoiseTexture(sim::RandomStream& stream, const cv::Vec3d& tint) {
+cv::Mat NoiseTexture(RandomStream& stream, const cv::Vec3d& tint) {
   cv::Mat sum = cv::Mat::zeros(kTextureSize, kTextureSize, CV_64F);
   for (int cells = 8; cells <= 128; cells *= 2) {
     cv::Mat grid(cells, cells, CV_64F);
@@ -49,7 +49,7 @@ std::string Png(const cv::Mat& image) {
 }
 
 // three noise materials relief0..relief2 (grey, bluish, sandy) into the world's assets
-std::string NoiseMaterials(sim::RandomStream& stream, sim::WorldMjcf* world) {
+std::string NoiseMaterials(RandomStream& stream, sim::WorldMjcf* world) {
   std::ostringstream assets;
   assets.precision(9);
   const cv::Vec3d tints[] = {{1.0, 1.0, 1.0}, {0.8, 0.9, 1.0}, {1.0, 0.85, 0.7}};
@@ -71,7 +71,7 @@ constexpr char kSun[] =
 }  // namespace
 
 sim::WorldMjcf TexturedReliefWorld(uint64_t seed) {
-  sim::RandomStream stream(seed, "render_test.texture");
+  RandomStream stream(seed, "render_test.texture");
   sim::WorldMjcf world;
   world.assets = NoiseMaterials(stream, &world);
   std::ostringstream body;
@@ -98,7 +98,7 @@ sim::WorldMjcf TexturedReliefWorld(uint64_t seed) {
 }
 
 sim::WorldMjcf TexturedSlopeWorld(uint64_t seed, double slope) {
-  sim::RandomStream stream(seed, "render_test.texture");
+  RandomStream stream(seed, "render_test.texture");
   sim::WorldMjcf world;
   world.assets = NoiseMaterials(stream, &world);
   const Eigen::Quaterniond q(Eigen::AngleAxisd(slope, Eigen::Vector3d::UnitY()));

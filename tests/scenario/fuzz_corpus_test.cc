@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/scenario.h"
+#include "app/scenario/scenario.h"
 
 namespace lander::scenario {
 namespace {

@@ -5,7 +5,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "sim/scenario/scenario.h"
+#include "app/scenario/scenario.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "sim/scenario/schema_docs.h"
+#include "app/scenario/schema_docs.h"
 #include "tests/scenario/scenario_test_util.h"
 
 namespace lander::scenario {

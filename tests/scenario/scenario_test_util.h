@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sim/scenario/scenario.h"
+#include "app/scenario/scenario.h"
 
 namespace lander::scenario {
 

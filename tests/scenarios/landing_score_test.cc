@@ -1,11 +1,11 @@
 // landing scoring against analytic ground truth: planes of known slope, scripted contacts.
-#include "sim/run/landing_score.h"
+#include "app/run/landing_score.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "sim/run/landing_monitor.h"
+#include "app/run/landing_monitor.h"
 
 namespace lander::run {
 namespace {
@@ -170,8 +170,8 @@ TEST(LandingScore, ReasonNamesAreStable) {
   EXPECT_STREQ(ToString(FailureReason::kTimeout), "timeout");
 }
 
-sim::GroundTruth State(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
-  sim::GroundTruth truth;
+sim::VehicleTruth State(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
+  sim::VehicleTruth truth;
   truth.t = t;
   truth.p_W = p_W;
   truth.v_W = v_W;

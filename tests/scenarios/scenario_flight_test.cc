@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "app/run/episode.h"
+#include "app/run/world_source.h"
+#include "app/scenario/scenario.h"
 #include "sim/mujoco_model.h"
-#include "sim/run/episode.h"
-#include "sim/run/world_source.h"
-#include "sim/scenario/scenario.h"
 
 namespace lander::run {
 namespace {

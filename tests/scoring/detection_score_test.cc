@@ -1,5 +1,5 @@
 // precision and recall of sites on a known grid, seen in part.
-#include "sim/scoring/detection_score.h"
+#include "app/scoring/detection_score.h"
 
 #include <gtest/gtest.h>
 

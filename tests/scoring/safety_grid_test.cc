@@ -1,5 +1,5 @@
 // the ground truth's north-up raster as perception's south-up grid.
-#include "sim/scoring/safety_grid.h"
+#include "app/scoring/safety_grid.h"
 
 #include <gtest/gtest.h>
 

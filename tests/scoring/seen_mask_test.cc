@@ -1,5 +1,5 @@
 // the cells a downward camera sees of level ground, against the pinhole footprint.
-#include "sim/scoring/seen_mask.h"
+#include "app/scoring/seen_mask.h"
 
 #include <gtest/gtest.h>
 

@@ -5,9 +5,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/scoring/safety_grid.h"
 #include "autonomy/perception/site_pipeline.h"
 #include "sim/mujoco_model.h"
-#include "sim/scoring/safety_grid.h"
 #include "sim/vehicle_mjcf.h"
 #include "sim/vehicle_options.h"
 #include "tests/render/test_scene.h"

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "app/scoring/detection_score.h"
 #include "render/stereo_rig.h"
-#include "sim/scoring/detection_score.h"
 #include "sim/world_mjcf.h"
 
 namespace lander::scoring {

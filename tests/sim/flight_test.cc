@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <vector>
 
-#include "sim/demo_pilot.h"
+#include "app/fly/demo_pilot.h"
 #include "sim/simulator.h"
 
 namespace lander::sim {
@@ -60,7 +60,8 @@ void RunFor(Simulator& sim, double seconds, Observe observe) {
 TEST(Flight, HoverAtThreeMetresHoldsAltitudeAndPosition) {
   SimOptions options;
   Simulator sim(options, FlatWorld());
-  DemoPilot pilot(DemoPilotOptions{}, options.vehicle.mass, {Eigen::Vector3d(0, 0, 3)}, 0.0);
+  fly::DemoPilot pilot(fly::DemoPilotOptions{}, options.vehicle.mass, {Eigen::Vector3d(0, 0, 3)},
+                       0.0);
   auto fly = [&](Simulator& s) { s.SetSetpoint(pilot.Update(s.timestep(), s.truth())); };
   RunFor(sim, 10.0, fly);  // take off and settle
   double max_altitude_error = 0.0, max_horizontal_error = 0.0;
@@ -197,11 +198,11 @@ TEST(Flight, FreeFallImuReadsNoSpecificForce) {
 TEST(Flight, LandingAtHalfAMetrePerSecondRestsOnFourFeet) {
   SimOptions options = InAir(1.75);  // body origin about 2 m up
   Simulator sim(options, FlatWorld());
-  DemoPilotOptions descent;
+  fly::DemoPilotOptions descent;
   descent.cruise_speed = 0.5;
   // a target below the ground keeps the reference descending at 0.5 m/s until touchdown
-  DemoPilot pilot(descent, options.vehicle.mass,
-                  {Eigen::Vector3d(0, 0, 2.0), Eigen::Vector3d(0, 0, -1.0)}, 0.0);
+  fly::DemoPilot pilot(descent, options.vehicle.mass,
+                       {Eigen::Vector3d(0, 0, 2.0), Eigen::Vector3d(0, 0, -1.0)}, 0.0);
   bool motors_cut = false;
   RunFor(sim, 12.0, [&](Simulator& s) {
     if (s.contacts().touchdown_count > 0) motors_cut = true;

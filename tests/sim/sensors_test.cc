@@ -8,12 +8,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/time_window.h"
 #include "sim/sensors/baro_model.h"
 #include "sim/sensors/battery_model.h"
 #include "sim/sensors/gps_model.h"
 #include "sim/sensors/imu_model.h"
 #include "sim/sensors/link_model.h"
-#include "sim/time_window.h"
 
 namespace lander::sim {
 namespace {

@@ -1,6 +1,6 @@
 #include <benchmark/benchmark.h>
 
-#include "sim/demo_pilot.h"
+#include "app/fly/demo_pilot.h"
 #include "sim/simulator.h"
 
 namespace lander::sim {

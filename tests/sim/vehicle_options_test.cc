@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "sim/demo_pilot.h"
-#include "sim/fly_demo.h"
+#include "app/fly/demo_pilot.h"
+#include "app/fly/fly_demo.h"
 #include "sim/sim_options.h"
 
 namespace lander::sim {
@@ -13,8 +13,8 @@ TEST(VehicleOptions, DefaultsAreValid) {
   EXPECT_EQ(VehicleOptions{}.Validate(), "");
   EXPECT_EQ(FlightControllerOptions{}.Validate(), "");
   EXPECT_EQ(SimOptions{}.Validate(), "");
-  EXPECT_EQ(DemoPilotOptions{}.Validate(), "");
-  EXPECT_EQ(FlyOptions{}.Validate(), "");
+  EXPECT_EQ(fly::DemoPilotOptions{}.Validate(), "");
+  EXPECT_EQ(fly::FlyOptions{}.Validate(), "");
 }
 
 TEST(VehicleOptions, NegativeMassIsRejectedByName) {

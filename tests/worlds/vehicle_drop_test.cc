@@ -43,7 +43,7 @@ TEST_P(DropOnPreset, VehicleComesToRestAboveTheSurface) {
       ASSERT_EQ(sim.status(), sim::SimStatus::kOk) << GetParam() << " at " << xy.transpose();
       fastest = std::max(fastest, sim.truth().v_W.norm());
     }
-    const sim::GroundTruth& t = sim.truth();
+    const sim::VehicleTruth& t = sim.truth();
     EXPECT_LT(fastest, max_speed) << "explosion at " << xy.transpose();
     EXPECT_LT(t.v_W.norm(), 0.05) << "still moving at " << xy.transpose();
     EXPECT_LT(t.omega_B.norm(), 0.2) << "still turning at " << xy.transpose();

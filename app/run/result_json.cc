@@ -1,0 +1,118 @@
+#include "app/run/result_json.h"
+
+#include <cmath>
+
+namespace lander::run {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+// NaN and infinities have no JSON form: null says "not measured"
+Json Number(double x) { return std::isfinite(x) ? Json(x) : Json(); }
+
+Json Vector(const Eigen::Vector3d& v) {
+  if (!v.allFinite()) return Json();
+  return Json::array({v.x(), v.y(), v.z()});
+}
+
+}  // namespace
+
+Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection) {
+  const scenario::Scenario& s = episode.scenario();
+  const LandingObservation& o = episode.observation();
+  const LandingScore score = episode.Score();
+  const EpisodeStats& stats = episode.stats();
+  const onboard::Onboard& onboard = episode.onboard();
+  const onboard::Telemetry& telemetry = onboard.telemetry();
+
+  Json result;
+  result["scenario"] = s.name;
+  result["seed"] = s.seed;
+  result["success"] = score.success;
+  result["failure_reason"] = ToString(score.reason);
+  result["detail"] = score.detail;
+
+  Json landing;
+  landing["slope_deg"] = Number(score.slope_deg);
+  landing["tilt_deg"] = Number(score.tilt_deg);
+  landing["impact_speed_mps"] = Number(score.impact_speed_mps);
+  landing["touchdown_error_m"] = Number(score.touchdown_error_m);
+  landing["site_gt_safe"] = score.site_gt_safe;
+  landing["touchdown_gt_safe"] = score.touchdown_gt_safe;
+  landing["touched_down"] = o.touched_down;
+  landing["touchdown_time_s"] = Number(o.touchdown_time);
+  landing["touchdown_W"] = Vector(o.touchdown_p_W);
+  landing["rest_W"] = Vector(o.settled_p_W);
+  landing["chosen_site_id"] = telemetry.chosen_site_id ? Json(*telemetry.chosen_site_id) : Json();
+  landing["chosen_site_W"] = o.chosen_site_W ? Vector(*o.chosen_site_W) : Json();
+  landing["touchdowns"] = o.touchdowns_after_landing;
+  landing["motors_off_time_s"] = Number(o.motors_off_time);
+  landing["crash_part"] = o.crash_contact ? Json(o.crash_part) : Json();
+  result["landing"] = landing;
+
+  Json mission;
+  mission["trigger"] = mission::ToString(stats.trigger);
+  mission["trigger_time_s"] = Number(stats.trigger_time);
+  mission["time_to_land_s"] = Number(o.touchdown_time - stats.trigger_time);
+  mission["energy_wh"] = stats.energy_wh;
+  mission["final_state"] = mission::ToString(telemetry.state);
+  mission["operator_command_sent"] = stats.operator_command_sent;
+  mission["sites_known"] = telemetry.sites.size();
+  mission["plan_attempts"] = onboard.mission().plan_attempts();
+  Json decisions = Json::array();
+  for (const mission::DecisionLogEntry& d : onboard.decisions()) {
+    decisions.push_back({{"t", d.t},
+                         {"from", mission::ToString(d.from)},
+                         {"to", mission::ToString(d.to)},
+                         {"trigger", mission::ToString(d.trigger)},
+                         {"site", d.site_id},
+                         {"reason", d.reason}});
+  }
+  mission["decisions"] = decisions;
+  result["mission"] = mission;
+
+  const perception::SiteEvaluation& e = detection.evaluation;
+  const bool scored = detection.status == scoring::ScoringStatus::kOk;
+  result["detection"] = {{"precision", scored ? Json(detection.precision) : Json()},
+                         {"recall", scored ? Json(detection.recall) : Json()},
+                         {"message", detection.message},
+                         {"sites", e.sites},
+                         {"safe_sites", e.safe_sites},
+                         {"safe_regions", e.safe_regions},
+                         {"regions_with_site", e.regions_with_site},
+                         {"seen_cells", detection.seen_cells},
+                         {"seen_safe_cells", detection.seen_safe_cells},
+                         {"detector_calls", telemetry.detector_calls}};
+  result["estimation"] = {{"rmse_m", Number(stats.estimation_rmse_m)},
+                          {"samples", stats.estimation_samples}};
+  result["run"] = {{"stop_reason", stats.stop_reason},
+                   {"sim_end_s", o.end_time},
+                   {"frames", stats.frames_rendered},
+                   {"map_insertions", telemetry.map_insertions},
+                   {"depth_mode", render::DepthModeName(s.depth.depth_mode)},
+                   {"gt_safe_fraction", episode.ground_truth().SafeFraction()}};
+
+  const EpisodeTiming& timing = episode.timing();
+  Json stages = Json::object();
+  for (const auto& [name, seconds] : timing.stages_s) stages[name] = seconds;
+  Json stages_cpu = Json::object();
+  for (const auto& [name, seconds] : timing.stages_cpu_s) stages_cpu[name] = seconds;
+  result["timing"] = {{"sim_s", timing.sim_s},
+                      {"wall_s", timing.wall_s},
+                      {"rtf", timing.RealTimeFactor()},
+                      {"cpu_s", timing.cpu_s},
+                      {"rtf_cpu", timing.CpuRealTimeFactor()},
+                      {"setup_s", timing.setup_s},
+                      {"detector_ms_median", Number(onboard.detector_timing().MedianWallMs())},
+                      {"detector_cpu_ms_median", Number(onboard.detector_timing().MedianCpuMs())},
+                      {"stages_s", stages},
+                      {"stages_cpu_s", stages_cpu}};
+  return result;
+}
+
+Json DeterministicPart(Json result) {
+  result.erase("timing");
+  return result;
+}
+
+}  // namespace lander::run

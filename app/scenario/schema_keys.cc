@@ -1,0 +1,644 @@
+// every key of a scenario file: where it goes, its unit, range and meaning. scenarios/README.md
+// is generated from this table (`lander validate --schema`), so the docs cannot drift from it.
+#include <cmath>
+#include <stdexcept>
+#include <type_traits>
+#include <utility>
+
+#include "app/scenario/convert.h"
+#include "app/scenario/schema.h"
+#include "autonomy/perception/presets.h"
+#include "worlds/world_spec.h"
+
+namespace lander::scenario {
+namespace {
+
+// the field as an expression on the draft: its text is the options path that Validate() errors
+// are matched against, the lambda reaches it
+#define F(expr) \
+#expr, [](Draft & d) -> auto& { return d.expr; }
+
+template <typename Get>
+void Add(Schema& s, const std::string& path, const char* options_path, Get get,
+         const std::string& unit, const std::string& range, const std::string& doc) {
+  using T = std::remove_reference_t<decltype(get(std::declval<Draft&>()))>;
+  Leaf leaf;
+  leaf.path = path;
+  leaf.options_path = options_path;
+  leaf.type = TypeName(static_cast<T*>(nullptr));
+  leaf.unit = unit;
+  leaf.range = range;
+  leaf.doc = doc;
+  leaf.set = [get](const Value& v, Draft& d) {
+    T x = get(d);
+    std::string error = Convert(v, &x);
+    if (error.empty()) get(d) = x;
+    return error;
+  };
+  leaf.reset = [get](Draft& d, const Draft& base) { get(d) = get(const_cast<Draft&>(base)); };
+  leaf.show = [get](const Draft& d) { return Show(get(const_cast<Draft&>(d))); };
+  s.AddLeaf(std::move(leaf));
+}
+
+template <typename E, typename Get>
+void AddEnum(Schema& s, const std::string& path, const char* options_path, Get get,
+             const EnumNames<E>& names, const std::string& doc) {
+  std::vector<std::string> words;
+  std::string list;
+  for (const auto& [word, e] : names) {
+    words.push_back(word);
+    list += (list.empty() ? "" : ", ") + word;
+  }
+  Leaf leaf;
+  leaf.path = path;
+  leaf.options_path = options_path;
+  leaf.type = "one of " + list;
+  leaf.doc = doc;
+  leaf.set = [get, names, words](const Value& v, Draft& d) {
+    size_t index = 0;
+    std::string error = ConvertName(v, words, &index);
+    if (error.empty()) get(d) = names[index].second;
+    return error;
+  };
+  leaf.reset = [get](Draft& d, const Draft& base) { get(d) = get(const_cast<Draft&>(base)); };
+  leaf.show = [get, names](const Draft& d) {
+    for (const auto& [word, e] : names) {
+      if (get(const_cast<Draft&>(d)) == e) return word;
+    }
+    return std::string("?");
+  };
+  s.AddLeaf(std::move(leaf));
+}
+
+void DeclareTop(Schema& s) {
+  Add(s, "name", F(scenario.name), "", "", "short name; default: the file name without .yaml");
+  Add(s, "description", F(scenario.description), "", "", "free text");
+  Add(s, "seed", F(scenario.seed), "", "",
+      "the scenario seed; every random stream of the run derives from it. `lander run --seed N` "
+      "replaces it and applies `randomize:`");
+}
+
+void DeclareWorld(Schema& s) {
+  s.AddSection("world",
+               "the world: a procedural preset with overrides, an imported mesh, or an MJCF file. "
+               "`world: rubble_field` is short for `world: {preset: rubble_field}`",
+               "preset");
+  // phase 0: the preset fills the whole spec before any override is applied
+  {
+    Leaf leaf;
+    leaf.path = "world.preset";
+    leaf.options_path = "scenario.world.preset";
+    std::string list;
+    for (const std::string& n : worlds::PresetNames()) list += (list.empty() ? "" : ", ") + n;
+    leaf.type = "one of " + list;
+    leaf.doc =
+        "procedural world preset; the other world.* keys override its fields. default "
+        "collapsed_block, flat_control under a mesh";
+    leaf.phase = 0;
+    leaf.set = [](const Value& v, Draft& d) {
+      size_t index = 0;
+      const std::vector<std::string> names = worlds::PresetNames();
+      std::string error = ConvertName(v, names, &index);
+      if (!error.empty()) return error;
+      d.scenario.world.preset = names[index];
+      d.scenario.world.spec = worlds::Preset(names[index]);
+      return std::string();
+    };
+    leaf.reset = [](Draft& d, const Draft& base) { d.scenario.world = base.scenario.world; };
+    leaf.show = [](const Draft& d) { return d.scenario.world.preset; };
+    s.AddLeaf(std::move(leaf));
+  }
+  Add(s, "world.mesh.file", F(mesh_file), "", "existing file",
+      "import this mesh (obj, ply, stl, gltf/glb, 3ds, ... anything assimp reads), relative to "
+      "the scenario file; the world is then flat ground (world.size_x/size_y) with the mesh");
+  Add(s, "world.mesh.scale", F(scenario.world.mesh_load.scale), "m per file unit", "> 0",
+      "scale of the mesh file");
+  Add(s, "world.mesh.y_up", F(scenario.world.mesh_load.y_up), "", "",
+      "the file is +y up (many obj files): turn it to +z");
+  Add(s, "world.mesh.as_terrain", F(scenario.world.mesh_as_terrain), "", "",
+      "true: the mesh is terrain (heightfield collision from its top surface); false: an object "
+      "on the ground (convex pieces)");
+  Add(s, "world.mesh.position", F(scenario.world.mesh_placement.position), "m", "finite",
+      "W position of the mesh's origin");
+  Add(s, "world.mesh.yaw", F(scenario.world.mesh_placement.yaw), "rad", "finite",
+      "turn of the mesh about z");
+  Add(s, "world.mesh.terrain_cell", F(scenario.world.mesh_placement.terrain_cell), "m", "> 0",
+      "heightfield spacing of terrain collision");
+  Add(s, "world.mesh.piece_size", F(scenario.world.mesh_placement.piece_size), "m", "> 0",
+      "cube side of an object's convex decomposition");
+  Add(s, "world.mesh.piece_thickness", F(scenario.world.mesh_placement.piece_thickness), "m", "> 0",
+      "thickness given to open surfaces' pieces");
+  Add(s, "world.mesh.max_extent", F(scenario.world.mesh_load.max_extent), "m", "> 0",
+      "a larger mesh is taken for a broken file");
+  Add(s, "world.mjcf.file", F(mjcf_file), "", "existing file",
+      "a MuJoCo MJCF document whose `<asset>` and `<worldbody>` children are the world, relative "
+      "to "
+      "the scenario file (the vehicle is added to it)");
+  Add(s, "world.mjcf.area_min", F(scenario.world.mjcf_area.min()), "m", "< area_max",
+      "south-west corner (x, y) of the area scored and mapped as ground truth");
+  Add(s, "world.mjcf.area_max", F(scenario.world.mjcf_area.max()), "m", "> area_min",
+      "north-east corner (x, y) of that area");
+
+  Add(s, "world.seed", F(scenario.world.spec.seed), "", "", "seed of the world's random draws");
+  Add(s, "world.size_x", F(scenario.world.spec.size_x), "m", "> 0", "extent along x (east)");
+  Add(s, "world.size_y", F(scenario.world.spec.size_y), "m", "> 0", "extent along y (north)");
+  Add(s, "world.launch_pad_radius", F(scenario.world.spec.launch_pad_radius), "m", ">= 0",
+      "flat and empty around the origin (the launch point)");
+  Add(s, "world.ground_cell", F(scenario.world.spec.ground_cell), "m", "> 0",
+      "heightfield sample spacing");
+  Add(s, "world.ground_roughness", F(scenario.world.spec.ground_roughness), "m", ">= 0",
+      "amplitude of the fine ground noise");
+  Add(s, "world.mound_density", F(scenario.world.spec.mound_density), "1/(100 m^2)", ">= 0",
+      "rubble mounds per 100 m^2");
+  Add(s, "world.mound_height_max", F(scenario.world.spec.mound_height_max), "m", ">= 0",
+      "tallest mound");
+  Add(s, "world.mound_radius_min", F(scenario.world.spec.mound_radius_min), "m", "> 0",
+      "mound footprint radius range");
+  Add(s, "world.mound_radius_max", F(scenario.world.spec.mound_radius_max), "m",
+      ">= mound_radius_min", "");
+  Add(s, "world.building_count", F(scenario.world.spec.building_count), "", ">= 0",
+      "collapsed buildings");
+  Add(s, "world.building_size_min", F(scenario.world.spec.building_size_min), "m", "> 0",
+      "footprint side range");
+  Add(s, "world.building_size_max", F(scenario.world.spec.building_size_max), "m",
+      ">= building_size_min", "");
+  Add(s, "world.slab_count_max", F(scenario.world.spec.slab_count_max), "", ">= 1",
+      "pancaked slabs per building");
+  Add(s, "world.slab_thickness", F(scenario.world.spec.slab_thickness), "m", "> 0", "");
+  Add(s, "world.slab_tilt_min", F(scenario.world.spec.slab_tilt_min), "deg", ">= 0",
+      "slab tilt range: flat slabs are the real landing sites");
+  Add(s, "world.slab_tilt_max", F(scenario.world.spec.slab_tilt_max), "deg", ">= slab_tilt_min",
+      "");
+  Add(s, "world.flat_slab_fraction", F(scenario.world.spec.flat_slab_fraction), "", "0..1",
+      "share of top slabs that lie flat");
+  Add(s, "world.wall_height_max", F(scenario.world.spec.wall_height_max), "m", ">= 0",
+      "tallest standing wall remain");
+  Add(s, "world.wall_thickness", F(scenario.world.spec.wall_thickness), "m", "> 0", "");
+  Add(s, "world.debris_density", F(scenario.world.spec.debris_density), "1/(100 m^2)", ">= 0",
+      "debris pieces per 100 m^2");
+  Add(s, "world.debris_size_min", F(scenario.world.spec.debris_size_min), "m", "> 0",
+      "debris piece size range (longest side)");
+  Add(s, "world.debris_size_max", F(scenario.world.spec.debris_size_max), "m", ">= debris_size_min",
+      "");
+  Add(s, "world.debris_clustering", F(scenario.world.spec.debris_clustering), "", "0..1",
+      "share of pieces heaped into piles");
+  Add(s, "world.debris_pile_density", F(scenario.world.spec.debris_pile_density), "1/(100 m^2)",
+      ">= 0", "extra piles beside those at buildings");
+  Add(s, "world.debris_pile_radius", F(scenario.world.spec.debris_pile_radius), "m", "> 0",
+      "spread of a pile");
+  Add(s, "world.car_count", F(scenario.world.spec.car_count), "", ">= 0", "cars, many overturned");
+  Add(s, "world.car_overturned_fraction", F(scenario.world.spec.car_overturned_fraction), "",
+      "0..1", "");
+  Add(s, "world.tree_count", F(scenario.world.spec.tree_count), "", ">= 0", "uprooted trees");
+  Add(s, "world.pole_count", F(scenario.world.spec.pole_count), "", ">= 0",
+      "standing or leaning poles");
+  Add(s, "world.broken_wall_count", F(scenario.world.spec.broken_wall_count), "", ">= 0",
+      "free-standing broken walls");
+  Add(s, "world.texture_size", F(scenario.world.spec.texture_size), "px", "",
+      "side of each square surface texture");
+  Add(s, "world.texture_period", F(scenario.world.spec.texture_period), "m", "> 0",
+      "one texture repeat on the surface");
+}
+
+void DeclareVehicle(Schema& s) {
+  s.AddSection("vehicle", "the airframe (sim::VehicleOptions) and where it starts");
+  Add(s, "vehicle.start.position", F(scenario.sim.start.p_W), "m", "finite",
+      "W position the feet rest at, at t = 0 (launch is the origin)");
+  Add(s, "vehicle.start.yaw", F(scenario.sim.start.yaw), "rad", "finite",
+      "heading of x_B from east, CCW; the on-board estimator is told it");
+  Add(s, "vehicle.mass", F(scenario.sim.vehicle.mass), "kg", "> 0",
+      "with battery; the on-board controller and energy model use it unless control.mass / "
+      "mission.energy.mass are given");
+  Add(s, "vehicle.arm_length", F(scenario.sim.vehicle.arm_length), "m", "> 0",
+      "body centre to rotor axis");
+  Add(s, "vehicle.inertia", F(scenario.sim.vehicle.inertia), "kg m^2", "> 0, triangle inequality",
+      "principal moments about x, y, z (FLU)");
+  Add(s, "vehicle.thrust_min", F(scenario.sim.vehicle.thrust_min), "N", ">= 0",
+      "per rotor while armed (idle)");
+  Add(s, "vehicle.thrust_max", F(scenario.sim.vehicle.thrust_max), "N", "> thrust_min",
+      "per rotor; four must lift more than the weight");
+  Add(s, "vehicle.motor_time_constant", F(scenario.sim.vehicle.motor_time_constant), "s", "> 0",
+      "first-order lag from command to thrust");
+  Add(s, "vehicle.yaw_moment_coefficient", F(scenario.sim.vehicle.yaw_moment_coefficient), "m",
+      ">= 0", "rotor reaction torque per newton of thrust");
+  Add(s, "vehicle.rotor_radius", F(scenario.sim.vehicle.rotor_radius), "m", "> 0", "");
+  Add(s, "vehicle.drag_linear", F(scenario.sim.vehicle.drag_linear), "N/(m/s)", ">= 0",
+      "translational drag against the air-relative velocity");
+  Add(s, "vehicle.drag_quadratic", F(scenario.sim.vehicle.drag_quadratic), "N/(m/s)^2", ">= 0", "");
+  Add(s, "vehicle.gear_height", F(scenario.sim.vehicle.gear_height), "m", "> 0.05 + foot_radius",
+      "body origin above the bottom of the feet");
+  Add(s, "vehicle.gear_half_span", F(scenario.sim.vehicle.gear_half_span), "m", "> 0",
+      "feet at (±span, ±span)");
+  Add(s, "vehicle.foot_radius", F(scenario.sim.vehicle.foot_radius), "m", "> 0", "");
+  Add(s, "vehicle.foot_friction", F(scenario.sim.vehicle.foot_friction), "", "> 0",
+      "sliding friction coefficient of the feet");
+
+  s.AddSection("simulation", "the simulator's rates");
+  Add(s, "simulation.physics_rate", F(scenario.sim.physics_rate), "Hz", "> 0, >= sensor rates",
+      "MuJoCo steps per second");
+  Add(s, "simulation.setpoint_rate", F(scenario.sim.setpoint_rate), "Hz", "(0, 100]",
+      "how often the on-board stack is asked for a setpoint");
+
+  s.AddSection("flight_controller", "the vehicle's own attitude/rate controller");
+  Add(s, "flight_controller.attitude_gain", F(scenario.sim.flight_controller.attitude_gain), "1/s",
+      "> 0", "rate demand per attitude error (roll, pitch, yaw)");
+  Add(s, "flight_controller.rate_gain", F(scenario.sim.flight_controller.rate_gain), "1/s", "> 0",
+      "angular acceleration demand per rate error");
+  Add(s, "flight_controller.rate_integral_gain",
+      F(scenario.sim.flight_controller.rate_integral_gain), "1/s^2", ">= 0", "");
+  Add(s, "flight_controller.rate_integral_limit",
+      F(scenario.sim.flight_controller.rate_integral_limit), "rad/s^2", ">= 0", "anti-windup");
+  Add(s, "flight_controller.max_rate", F(scenario.sim.flight_controller.max_rate), "rad/s", "> 0",
+      "bound on the rate demand");
+
+  s.AddSection("camera", "the downward stereo rig (sim::StereoCameraOptions)");
+  Add(s, "camera.baseline", F(scenario.sim.camera.baseline), "m", "> 0", "between optical centres");
+  Add(s, "camera.drop", F(scenario.sim.camera.drop), "m", "> 0, above the feet",
+      "optical centres below the body origin");
+  Add(s, "camera.width", F(scenario.sim.camera.width), "px", "16..4096", "");
+  Add(s, "camera.height", F(scenario.sim.camera.height), "px", "16..4096", "");
+  Add(s, "camera.fovy", F(scenario.sim.camera.fovy), "deg", "(0, 170)", "vertical field of view");
+  Add(s, "camera.rate", F(scenario.sim.camera.rate), "Hz", "> 0", "stereo frames per second");
+  Add(s, "camera.znear", F(scenario.sim.camera.znear), "m", "> 0", "depth buffer near clip");
+  Add(s, "camera.zfar", F(scenario.sim.camera.zfar), "m", "> znear", "depth buffer far clip");
+}
+
+void DeclareSensors(Schema& s) {
+  s.AddSection("sensors", "sensor models and their noise");
+  Add(s, "sensors.imu.rate", F(scenario.sim.imu.rate), "Hz", "> 0", "");
+  Add(s, "sensors.imu.accel_noise_density", F(scenario.sim.imu.accel_noise_density),
+      "m/s^2/sqrt(Hz)", ">= 0", "accelerometer white noise");
+  Add(s, "sensors.imu.accel_bias_random_walk", F(scenario.sim.imu.accel_bias_random_walk),
+      "m/s^3/sqrt(Hz)", ">= 0", "");
+  Add(s, "sensors.imu.gyro_noise_density", F(scenario.sim.imu.gyro_noise_density), "rad/s/sqrt(Hz)",
+      ">= 0", "gyro white noise");
+  Add(s, "sensors.imu.gyro_bias_random_walk", F(scenario.sim.imu.gyro_bias_random_walk),
+      "rad/s^2/sqrt(Hz)", ">= 0", "");
+  Add(s, "sensors.imu.accel_bias_initial_sigma", F(scenario.sim.imu.accel_bias_initial_sigma),
+      "m/s^2", ">= 0", "turn-on accelerometer bias, per axis 1-sigma");
+  Add(s, "sensors.imu.gyro_bias_initial_sigma", F(scenario.sim.imu.gyro_bias_initial_sigma),
+      "rad/s", ">= 0", "turn-on gyro bias, per axis 1-sigma");
+  Add(s, "sensors.baro.rate", F(scenario.sim.baro.rate), "Hz", "> 0", "");
+  Add(s, "sensors.baro.noise_sigma", F(scenario.sim.baro.noise_sigma), "m", ">= 0",
+      "white noise per sample");
+  Add(s, "sensors.baro.drift_random_walk", F(scenario.sim.baro.drift_random_walk), "m/sqrt(s)",
+      ">= 0", "random walk of the offset");
+  Add(s, "sensors.gps.rate", F(scenario.sim.gps.rate), "Hz", "> 0", "");
+  Add(s, "sensors.gps.sigma_horizontal", F(scenario.sim.gps.sigma_horizontal), "m", ">= 0",
+      "1-sigma white noise of east and north");
+  Add(s, "sensors.gps.sigma_vertical", F(scenario.sim.gps.sigma_vertical), "m", ">= 0",
+      "1-sigma white noise of up");
+  Add(s, "sensors.battery.rate", F(scenario.sim.battery.rate), "Hz", "> 0", "fuel gauge rate");
+  Add(s, "sensors.battery.capacity", F(scenario.sim.battery.capacity), "Wh", "> 0",
+      "usable energy of a full pack");
+  Add(s, "sensors.battery.initial_charge", F(scenario.sim.battery.initial_state_of_charge), "",
+      "0..1", "state of charge at the start, by energy");
+  Add(s, "sensors.battery.cells", F(scenario.sim.battery.cells), "", ">= 1", "cells in series");
+  Add(s, "sensors.battery.internal_resistance", F(scenario.sim.battery.internal_resistance), "ohm",
+      ">= 0", "whole pack");
+  Add(s, "sensors.battery.propulsion_efficiency", F(scenario.sim.battery.propulsion_efficiency), "",
+      "(0, 1]", "figure of merit * motor * esc");
+  Add(s, "sensors.battery.avionics_power", F(scenario.sim.battery.avionics_power), "W", ">= 0",
+      "constant draw of everything but the rotors");
+  Add(s, "sensors.link.rate", F(scenario.sim.link.rate), "Hz", "> 0", "link status report rate");
+
+  s.AddSection("faults", "injected faults: sim-time windows [start, end) in s");
+  Add(s, "faults.gps_dropouts", F(scenario.sim.gps.dropouts), "s", "end > start",
+      "windows with no GPS fix");
+  Add(s, "faults.comms_losses", F(scenario.sim.link.losses), "s", "end > start",
+      "windows with the link to the operator down");
+
+  s.AddSection("wind", "mean wind plus gusts. `--set wind.speed=4` sweeps it");
+  Add(s, "wind.speed", F(wind_speed), "m/s", ">= 0", "horizontal mean wind speed");
+  Add(s, "wind.direction_deg", F(wind_direction_deg), "deg", "finite",
+      "direction the wind blows towards, from east, CCW (90: towards north)");
+  Add(s, "wind.vertical", F(wind_vertical), "m/s", "finite", "vertical mean wind (up +)");
+  Add(s, "wind.gust_intensity", F(scenario.sim.wind.gust_intensity), "", ">= 0",
+      "per-axis gust 1-sigma / mean speed; calm air has no gusts");
+  Add(s, "wind.gust_time_constant", F(scenario.sim.wind.gust_time_constant), "s", "> 0",
+      "correlation time of the gusts");
+}
+
+void DeclareDepth(Schema& s) {
+  s.AddSection("depth",
+               "where the depth image of a stereo frame comes from. `depth: stereo` is short for "
+               "`depth: {mode: stereo}`",
+               "mode");
+  AddEnum<render::DepthMode>(s, "depth.mode", F(scenario.depth.depth_mode),
+                             {{"gt", render::DepthMode::kGroundTruth},
+                              {"gt_noise", render::DepthMode::kGroundTruthNoise},
+                              {"stereo", render::DepthMode::kStereo}},
+                             "gt: the renderer's exact depth; gt_noise: plus axial noise growing "
+                             "with depth^2; stereo: semi-global matching of the rendered pair");
+  Add(s, "depth.d_min", F(scenario.depth.d_min), "m", "> 0", "nearest valid depth");
+  Add(s, "depth.d_max", F(scenario.depth.d_max), "m", "> d_min", "farthest valid depth");
+  Add(s, "depth.noise.sigma_base", F(scenario.depth.noise.sigma_base), "m", ">= 0",
+      "gt_noise: sigma at z = z_offset");
+  Add(s, "depth.noise.sigma_quadratic", F(scenario.depth.noise.sigma_quadratic), "1/m", ">= 0",
+      "gt_noise: growth with (z - z_offset)^2");
+  Add(s, "depth.noise.z_offset", F(scenario.depth.noise.z_offset), "m", ">= 0",
+      "gt_noise: depth of the smallest noise");
+  using M = render::StereoMatcherOptions::Mode;
+  AddEnum<M>(s, "depth.matcher.mode", F(scenario.depth.matcher.mode),
+             {{"sgbm", M::kSgbm}, {"hh", M::kHh}, {"sgbm_3way", M::kSgbm3Way}, {"hh4", M::kHh4}},
+             "stereo: OpenCV StereoSGBM mode");
+  Add(s, "depth.matcher.min_disparity", F(scenario.depth.matcher.min_disparity), "px", "", "");
+  Add(s, "depth.matcher.num_disparities", F(scenario.depth.matcher.num_disparities), "px",
+      "multiple of 16", "search range");
+  Add(s, "depth.matcher.block_size", F(scenario.depth.matcher.block_size), "px", "odd",
+      "side of the matched block");
+  Add(s, "depth.matcher.p1", F(scenario.depth.matcher.p1), "", "", "smoothness penalty, 1 px");
+  Add(s, "depth.matcher.p2", F(scenario.depth.matcher.p2), "", "> p1", "smoothness penalty, more");
+  Add(s, "depth.matcher.uniqueness_ratio", F(scenario.depth.matcher.uniqueness_ratio), "%", "",
+      "margin of the best match");
+  Add(s, "depth.matcher.speckle_window_size", F(scenario.depth.matcher.speckle_window_size), "px",
+      ">= 0", "smaller blobs are removed");
+  Add(s, "depth.matcher.speckle_range", F(scenario.depth.matcher.speckle_range), "px", "", "");
+  Add(s, "depth.render.shadows", F(scenario.depth.render.shadows), "", "", "colour views only");
+  Add(s, "depth.render.reflections", F(scenario.depth.render.reflections), "", "", "");
+  Add(s, "depth.render.skybox", F(scenario.depth.render.skybox), "", "", "");
+}
+
+void DeclareDetector(Schema& s) {
+  s.AddSection("detector",
+               "the landing-site detector (perception::PerceptionOptions). `detector: px4` is "
+               "short for `detector: {kind: px4}`",
+               "kind");
+  using K = perception::DetectorKind;
+  AddEnum<K>(s, "detector.kind", F(scenario.onboard.perception.detector),
+             {{"paper", K::kPaper}, {"px4", K::kPx4}},
+             "paper: the paper's detector (section III-B); px4: PX4's safe_landing_planner");
+  {
+    Leaf leaf;
+    leaf.path = "detector.preset";
+    leaf.options_path = "scenario.onboard.perception.preset";
+    leaf.type = "one of sim, real";
+    leaf.doc =
+        "the paper's parameter table: sim (c = 0.05, 0.40, 0.40, 0.15, threshold 0.72) or real "
+        "(c = 0.15, 0.35, 0.40, 0.10, threshold 0.70); the other detector.* keys override it";
+    leaf.phase = 0;
+    leaf.set = [](const Value& v, Draft& d) {
+      size_t index = 0;
+      const std::vector<std::string> names = {"sim", "real"};
+      std::string error = ConvertName(v, names, &index);
+      if (!error.empty()) return error;
+      d.scenario.onboard.perception = *perception::Preset(names[index]);
+      return std::string();
+    };
+    leaf.reset = [](Draft& d, const Draft& base) {
+      d.scenario.onboard.perception = base.scenario.onboard.perception;
+    };
+    leaf.show = [](const Draft&) { return std::string("sim"); };
+    s.AddLeaf(std::move(leaf));
+  }
+  Add(s, "detector.rate", F(scenario.onboard.rates.detection_rate), "Hz", ">= 0 (0: every frame)",
+      "detector calls per second");
+  Add(s, "detector.min_height", F(scenario.onboard.rates.min_detection_height), "m", ">= 0",
+      "above launch; lower frames are not detected");
+  Add(s, "detector.footprint_radius", F(scenario.onboard.footprint_radius), "m", "> 0",
+      "the vehicle's radius for the detector");
+  const std::string p = "detector.paper.";
+  Add(s, p + "min_depth", F(scenario.onboard.perception.paper.min_depth), "m", "> 0", "");
+  Add(s, p + "max_depth", F(scenario.onboard.perception.paper.max_depth), "m", "> min_depth", "");
+  Add(s, p + "weight_depth_accuracy", F(scenario.onboard.perception.paper.weight_depth_accuracy),
+      "", "0..1, weights sum to 1", "c1 (eq. 6)");
+  Add(s, p + "weight_flatness", F(scenario.onboard.perception.paper.weight_flatness), "", "0..1",
+      "c2");
+  Add(s, p + "weight_steepness", F(scenario.onboard.perception.paper.weight_steepness), "", "0..1",
+      "c3");
+  Add(s, p + "weight_energy", F(scenario.onboard.perception.paper.weight_energy), "", "0..1", "c4");
+  Add(s, p + "threshold", F(scenario.onboard.perception.paper.threshold), "", "0..1",
+      "on the final decision map");
+  Add(s, p + "canny_low_step", F(scenario.onboard.perception.paper.canny_low_step), "m", "> 0",
+      "flatness edges: depth step that continues an edge");
+  Add(s, p + "canny_high_step", F(scenario.onboard.perception.paper.canny_high_step), "m",
+      ">= canny_low_step", "depth step that starts an edge");
+  Add(s, p + "steep_pixels_are_edges", F(scenario.onboard.perception.paper.steep_pixels_are_edges),
+      "", "", "steeper than max_slope_deg counts as an edge for flatness");
+  Add(s, p + "max_slope_deg", F(scenario.onboard.perception.paper.max_slope_deg), "deg", "(0, 90)",
+      "theta_th");
+  Add(s, p + "reject_steeper", F(scenario.onboard.perception.paper.reject_steeper), "", "",
+      "a pixel steeper than theta_th is never a site");
+  Add(s, p + "normal_window", F(scenario.onboard.perception.paper.normal_window), "px", "3, 5, 7",
+      "");
+  Add(s, p + "max_slope_noise_deg", F(scenario.onboard.perception.paper.max_slope_noise_deg), "deg",
+      "[0, max_slope_deg)",
+      "noisy depth: normals and edges on depth averaged until the slope noise is this small "
+      "(at most over the footprint); 0: never");
+  Add(s, p + "dense_cell_size", F(scenario.onboard.perception.paper.dense_cell_size), "m", "> 0",
+      "");
+  const std::string x = "detector.px4.";
+  Add(s, x + "grid_size", F(scenario.onboard.perception.px4.grid_size), "m", "> 0", "");
+  Add(s, x + "cell_size", F(scenario.onboard.perception.px4.cell_size), "m", "> 0", "");
+  Add(s, x + "n_points_threshold", F(scenario.onboard.perception.px4.n_points_threshold), "",
+      ">= 0", "");
+  Add(s, x + "std_dev_threshold", F(scenario.onboard.perception.px4.std_dev_threshold), "m", ">= 0",
+      "");
+  Add(s, x + "smoothing_size", F(scenario.onboard.perception.px4.smoothing_size), "cells", ">= 0",
+      "");
+  Add(s, x + "mean_diff_threshold", F(scenario.onboard.perception.px4.mean_diff_threshold), "m",
+      ">= 0", "");
+  Add(s, x + "max_n_mean_diff_cells", F(scenario.onboard.perception.px4.max_n_mean_diff_cells), "",
+      ">= 0", "");
+  Add(s, x + "min_n_land_cells", F(scenario.onboard.perception.px4.min_n_land_cells), "", ">= 0",
+      "");
+  Add(s, x + "alpha", F(scenario.onboard.perception.px4.alpha), "", "0..1", "");
+  Add(s, x + "can_land_threshold", F(scenario.onboard.perception.px4.can_land_threshold), "",
+      "0..1", "");
+  Add(s, x + "smoothing_land_cell", F(scenario.onboard.perception.px4.smoothing_land_cell), "cells",
+      ">= 0", "");
+  Add(s, x + "beta", F(scenario.onboard.perception.px4.beta), "", "0..1", "");
+  Add(s, x + "warm_start", F(scenario.onboard.perception.px4.warm_start), "", "", "");
+  const std::string c = "detector.sites.";
+  Add(s, c + "dedup_distance", F(scenario.onboard.perception.sites.dedup_distance), "m",
+      "(0, cluster_distance]", "");
+  Add(s, c + "cluster_distance", F(scenario.onboard.perception.sites.cluster_distance), "m", "> 0",
+      "clustering, horizontal");
+  Add(s, c + "cluster_dz", F(scenario.onboard.perception.sites.cluster_dz), "m", "> 0",
+      "clustering, vertical");
+  Add(s, c + "min_members", F(scenario.onboard.perception.sites.min_members), "", ">= 1", "");
+}
+
+void DeclareOnboard(Schema& s) {
+  s.AddSection("estimation", "the on-board state estimator");
+  Add(s, "estimation.use_vo", F(scenario.onboard.estimation.use_vo), "", "",
+      "fuse stereo visual odometry");
+  Add(s, "estimation.alignment_time", F(scenario.onboard.estimation.alignment_time), "s", "> 0",
+      "at rest on the ground averaging the accelerometer");
+  Add(s, "estimation.vo_covariance_scale", F(scenario.onboard.estimation.vo_covariance_scale), "",
+      "> 0", "");
+  AddEnum<estimation::VoPointSource>(
+      s, "estimation.vo_points", F(scenario.onboard.estimation.vo.point_source),
+      {{"depth", estimation::VoPointSource::kDepthImage},
+       {"row_search", estimation::VoPointSource::kRowSearch}},
+      "where a VO keyframe's 3D points come from: depth: the depth image at each keypoint (the "
+      "camera's depth, by depth.mode); row_search: a patch search along the row of the right "
+      "image, which then is rendered too (a second render per frame)");
+
+  s.AddSection("mapping", "the on-board OctoMap");
+  Add(s, "mapping.rate", F(scenario.onboard.rates.mapping_rate), "Hz", ">= 0 (0: every frame)",
+      "OctoMap insertions per second");
+  Add(s, "mapping.resolution", F(scenario.onboard.octomap.resolution), "m", "> 0", "leaf size");
+  Add(s, "mapping.max_range", F(scenario.onboard.octomap.max_range), "m", "> min_range", "");
+  Add(s, "mapping.min_range", F(scenario.onboard.octomap.min_range), "m", ">= 0", "");
+  Add(s, "mapping.pixel_stride", F(scenario.onboard.octomap.pixel_stride), "px", ">= 1", "");
+
+  s.AddSection("planning", "RRT* + minimum-snap landing planner");
+  Add(s, "planning.hover_height", F(scenario.onboard.planning.hover_height), "m", "> 0",
+      "above the site, where the vertical descent begins");
+  Add(s, "planning.touchdown_height", F(scenario.onboard.planning.touchdown_height), "m", "> 0",
+      "body origin above the site at the end");
+  Add(s, "planning.descent_speed", F(scenario.onboard.planning.descent_speed), "m/s", "> 0", "");
+
+  s.AddSection("control", "the on-board position MPC and landing");
+  Add(s, "control.mass", F(scenario.onboard.control.mass), "kg", "> 0",
+      "the controller's model; default vehicle.mass");
+  Add(s, "control.max_tilt", F(scenario.onboard.control.mpc.max_tilt), "rad", "", "");
+  Add(s, "control.max_horizontal_speed", F(scenario.onboard.control.mpc.max_horizontal_speed),
+      "m/s", "> 0", "");
+  Add(s, "control.final_descent_height", F(scenario.onboard.control.landing.final_descent_height),
+      "m", "> 0", "");
+  Add(s, "control.final_descent_speed", F(scenario.onboard.control.landing.final_descent_speed),
+      "m/s", "> 0", "");
+}
+
+void DeclareMission(Schema& s) {
+  s.AddSection("mission", "take off, survey, landing signal (mission::MissionOptions)");
+  const std::string m = "mission.";
+  Add(s, m + "takeoff_altitude", F(scenario.onboard.mission.takeoff_altitude), "m", "> 0",
+      "above launch");
+  Add(s, m + "climb_speed", F(scenario.onboard.mission.climb_speed), "m/s", "> 0", "");
+  Add(s, m + "transit_speed", F(scenario.onboard.mission.transit_speed), "m/s", "> 0",
+      "to the survey start and back to launch");
+  Add(s, m + "max_acceleration", F(scenario.onboard.mission.max_acceleration), "m/s^2", "> 0", "");
+  Add(s, m + "alignment_timeout", F(scenario.onboard.mission.alignment_timeout), "s", "> 0", "");
+  Add(s, m + "survey.min", F(scenario.onboard.mission.survey_min_W), "m", "< survey.max",
+      "south-west corner (x, y) of the survey rectangle");
+  Add(s, m + "survey.max", F(scenario.onboard.mission.survey_max_W), "m", "> survey.min",
+      "north-east corner");
+  Add(s, m + "survey.altitude", F(scenario.onboard.mission.survey_altitude), "m", "> 0",
+      "above launch");
+  Add(s, m + "survey.speed", F(scenario.onboard.mission.survey_speed), "m/s", "> 0",
+      "lawn-mower speed (paper: 0.5)");
+  Add(s, m + "survey.lane_spacing", F(scenario.onboard.mission.lane_spacing), "m", "> 0", "");
+  using E = mission::SurveyEndAction;
+  AddEnum<E>(s, m + "survey.end", F(scenario.onboard.mission.survey_end),
+             {{"hold", E::kHold}, {"land_at_best", E::kLandAtBest}},
+             "when the path ends before any signal: hover there, or land at the best site");
+  Add(s, m + "remote_station", F(scenario.onboard.mission.remote_station_W), "m", "finite",
+      "the operator's station (comms-loss landings go to the site nearest it)");
+  Add(s, m + "max_site_attempts", F(scenario.onboard.mission.max_site_attempts), "", ">= 1",
+      "plans tried before giving up on sites");
+  Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
+      "sites this close to one whose plan failed are not tried (0: only that site)");
+  Add(s, m + "unhealthy_hover_time", F(scenario.onboard.mission.unhealthy_hover_time), "s", ">= 0",
+      "");
+  Add(s, m + "unhealthy_max_distance", F(scenario.onboard.mission.unhealthy_max_distance), "m",
+      "> 0", "");
+  Add(s, m + "energy.hover_power", F(scenario.onboard.mission.energy.hover_power), "W", "> 0",
+      "prior of the low-battery ranking");
+  Add(s, m + "energy.mass", F(scenario.onboard.mission.energy.mass), "kg", "> 0",
+      "default vehicle.mass");
+
+  s.AddSection("mission.trigger",
+               "the landing signal the scenario is about. `mission.trigger: low_battery` is "
+               "short for `{kind: low_battery}`",
+               "kind");
+  AddEnum<TriggerKind>(s, m + "trigger.kind", F(scenario.trigger),
+                       {{"planned", TriggerKind::kPlanned},
+                        {"low_battery", TriggerKind::kLowBattery},
+                        {"comms_loss", TriggerKind::kCommsLoss},
+                        {"none", TriggerKind::kNone}},
+                       "planned: the operator's command at trigger.time; low_battery: charge "
+                       "below trigger.threshold; comms_loss: the link goes down at trigger.time "
+                       "for good; none: no signal");
+  Add(s, m + "trigger.time", F(trigger_time), "s", ">= 0",
+      "planned: when the operator sends it; comms_loss: when the link goes down");
+  Add(s, m + "trigger.site", F(trigger_site), "", ">= 0",
+      "planned: land at the detected site with this id (else near trigger.point)");
+  Add(s, m + "trigger.point", F(trigger_point), "m", "finite",
+      "planned: land at the detected site nearest this W point");
+  Add(s, m + "trigger.threshold", F(scenario.onboard.mission.low_battery_threshold), "", "0..1",
+      "state of charge below which the vehicle lands (always active)");
+  Add(s, m + "trigger.timeout", F(scenario.onboard.mission.comms_loss_timeout), "s", "> 0",
+      "with the link down before the comms-loss landing (always active)");
+}
+
+void DeclareScoring(Schema& s) {
+  s.AddSection("success", "when a run counts as a success (all must hold)");
+  Add(s, "success.max_slope_deg", F(scenario.success.max_slope_deg), "deg", "(0, 90)",
+      "terrain slope under the footprint (plane fit to ground truth)");
+  Add(s, "success.max_tilt_deg", F(scenario.success.max_tilt_deg), "deg", "(0, 90)",
+      "vehicle tilt after motors off and settling");
+  Add(s, "success.max_impact_speed", F(scenario.success.max_impact_speed_mps), "m/s", "> 0",
+      "vertical speed at first foot contact");
+  Add(s, "success.max_touchdown_error", F(scenario.success.max_touchdown_error_m), "m", "> 0",
+      "horizontal distance of touchdown from the chosen site");
+  Add(s, "success.time_limit", F(scenario.success.time_limit_s), "s", "> 0",
+      "sim time from start to motors off");
+  Add(s, "success.settle_time", F(scenario.success.settle_time_s), "s", ">= 0",
+      "after motors off before tilt is measured");
+
+  s.AddSection("outputs", "artifacts `lander run` writes besides result.json");
+  Add(s, "outputs.costmaps", F(scenario.outputs.costmaps), "", "",
+      "costmaps, decision map and sites overlay of the frame that chose the site");
+  Add(s, "outputs.map_png", F(scenario.outputs.map_png), "", "",
+      "top-down map: trajectory, sites, touchdown over the safety map");
+  Add(s, "outputs.octomap", F(scenario.outputs.octomap), "", "", "the OctoMap .bt");
+  Add(s, "outputs.mesh", F(scenario.outputs.mesh), "", "", "the mesh .glb");
+  Add(s, "outputs.telemetry_csv", F(scenario.outputs.telemetry_csv), "", "", "telemetry.csv");
+  Add(s, "outputs.telemetry_rate", F(scenario.outputs.telemetry_rate), "Hz", "> 0",
+      "rows per second of telemetry.csv");
+
+  s.AddSection("randomize",
+               "what a Monte Carlo episode seed varies; applied only with `--seed N`, each from "
+               "its own stream randomize.<key> of the episode seed");
+  Add(s, "randomize.world_seed", F(scenario.randomize.world_seed), "", "",
+      "draw world.seed (procedural worlds)");
+  Add(s, "randomize.sensor_noise", F(scenario.randomize.sensor_noise), "", "",
+      "the sensor noise (imu, gps, baro, gusts, depth noise) follows the episode seed");
+  Add(s, "randomize.start_position", F(scenario.randomize.start_position), "m", ">= 0",
+      "start x and y each shifted uniformly in [-v, v]");
+  Add(s, "randomize.start_yaw_deg", F(scenario.randomize.start_yaw_deg), "deg", "0..180",
+      "start yaw shifted uniformly in [-v, v]");
+  Add(s, "randomize.wind_speed", F(scenario.randomize.wind_speed), "m/s", "0 <= min <= max",
+      "mean wind speed drawn uniformly");
+  Add(s, "randomize.wind_direction_deg", F(scenario.randomize.wind_direction_deg), "deg",
+      "min <= max", "wind direction drawn uniformly");
+  Add(s, "randomize.initial_charge", F(scenario.randomize.initial_charge), "",
+      "0 <= min <= max <= 1", "battery initial charge drawn uniformly");
+  Add(s, "randomize.fault_time", F(scenario.randomize.fault_time), "s", ">= 0",
+      "each gps dropout / link loss window shifted uniformly in [-v, v] (kept >= 0)");
+  Add(s, "randomize.trigger_time", F(scenario.randomize.trigger_time), "s", ">= 0",
+      "the planned trigger time shifted uniformly in [-v, v] (kept >= 0)");
+
+  s.AddSection("debug",
+               "TEST ONLY: makes `lander run` crash or hang on purpose, for the Monte Carlo "
+               "tests. `debug: crash` is short for `{fault: crash}`",
+               "fault");
+  using D = DebugFault::Kind;
+  AddEnum<D>(s, "debug.fault", F(scenario.debug.kind),
+             {{"none", D::kNone}, {"crash", D::kCrash}, {"hang", D::kHang}},
+             "crash: abort the process; hang: stop making progress forever");
+  Add(s, "debug.seeds", F(scenario.debug.seeds), "", "",
+      "episode seeds it strikes on (empty: every seed)");
+  Add(s, "debug.at", F(scenario.debug.at_s), "s", ">= 0", "sim time it strikes");
+}
+
+#undef F
+
+}  // namespace
+
+void DeclareKeys(Schema& s) {
+  DeclareTop(s);
+  DeclareWorld(s);
+  DeclareVehicle(s);
+  DeclareSensors(s);
+  DeclareDepth(s);
+  DeclareDetector(s);
+  DeclareOnboard(s);
+  DeclareMission(s);
+  DeclareScoring(s);
+}
+
+}  // namespace lander::scenario
