@@ -22,6 +22,18 @@ WriteResult Write(const std::string& path, const cv::Mat& image, const std::vect
 
 }  // namespace
 
+const char* ToString(WriteStatus status) {
+  switch (status) {
+    case WriteStatus::kOk:
+      return "ok";
+    case WriteStatus::kBadImage:
+      return "bad image";
+    case WriteStatus::kWriteFailed:
+      return "write failed";
+  }
+  return "unknown";
+}
+
 cv::Mat ColourMapDepth(const cv::Mat& depth, double d_min, double d_max) {
   cv::Mat scaled(depth.size(), CV_8U);
   cv::Mat invalid(depth.size(), CV_8U);

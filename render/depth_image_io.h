@@ -6,6 +6,7 @@
 namespace lander::render {
 
 enum class WriteStatus { kOk, kBadImage, kWriteFailed };
+const char* ToString(WriteStatus status);
 
 struct WriteResult {
   WriteStatus status = WriteStatus::kOk;

@@ -10,6 +10,19 @@ enum class RenderStatus {
   kContextFailed,  // the gl context could not be made current
   kGlError,        // opengl reported an error while drawing or reading back
 };
+inline const char* ToString(RenderStatus status) {
+  switch (status) {
+    case RenderStatus::kOk:
+      return "ok";
+    case RenderStatus::kNoSuchCamera:
+      return "no such camera";
+    case RenderStatus::kContextFailed:
+      return "context failed";
+    case RenderStatus::kGlError:
+      return "gl error";
+  }
+  return "unknown";
+}
 
 // what a per-frame call reports instead of throwing
 struct RenderResult {

@@ -49,24 +49,13 @@ std::string StereoRigOptions::Validate() const {
   return "";
 }
 
-msgs::CameraIntrinsics MujocoIntrinsics(double fovy_deg, int width, int height) {
-  msgs::CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
-  k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
-  k.fx = k.fy;
-  k.cx = 0.5 * (width - 1);
-  k.cy = 0.5 * (height - 1);
-  return k;
-}
-
 StereoRig::StereoRig(const mjModel* model, const sim::StereoCameraOptions& camera,
                      const StereoRigOptions& options, uint64_t seed)
     : options_(ValidOrThrow(options, "StereoRigOptions")),
       renderer_(CheckedModel(model, camera), camera.width, camera.height, options.render),
       left_camera_(renderer_.CameraId(sim::mjcf_names::kStereoLeft)),
       right_camera_(renderer_.CameraId(sim::mjcf_names::kStereoRight)),
-      intrinsics_(MujocoIntrinsics(model->cam_fovy[left_camera_], camera.width, camera.height)),
+      intrinsics_(msgs::CameraIntrinsics::FromFovy(camera.width, camera.height, model->cam_fovy[left_camera_])),
       matcher_(options.matcher),
       noise_stream_(seed, "render.depth_noise") {
   namespace n = sim::mjcf_names;
@@ -90,7 +79,7 @@ StereoRig::StereoRig(const mjModel* model, const sim::StereoCameraOptions& camer
   if (model->cam_fovy[left_camera_] != model->cam_fovy[right_camera_]) {
     throw std::runtime_error("stereo rig: the two cameras have different fovy");
   }
-  if (std::abs(model->cam_fovy[left_camera_] - camera.fovy) > 1e-9) {
+  if (std::abs(model->cam_fovy[left_camera_] - camera.fovy_deg) > 1e-9) {
     throw std::runtime_error("stereo rig: model fovy differs from the camera options' fovy");
   }
 

@@ -75,10 +75,4 @@ class StereoRig {
   RandomStream noise_stream_;
 };
 
-// pinhole intrinsics of a mujoco camera of vertical field of view fovy (deg) drawn into a
-// width x height image. mujoco's frustum spans the image edge to edge (tan(fovy/2) at the top
-// edge, aspect from the viewport), and opencv puts pixel centres at integer coordinates, so
-// f = (H/2) / tan(fovy/2) on both axes and the principal point is ((W-1)/2, (H-1)/2)
-msgs::CameraIntrinsics MujocoIntrinsics(double fovy_deg, int width, int height);
-
 }  // namespace lander::render

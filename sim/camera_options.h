@@ -12,7 +12,7 @@ struct StereoCameraOptions {
   double drop = 0.08;      // m, optical centres below the body origin
   int width = 640;         // px
   int height = 480;        // px
-  double fovy = 60.0;      // deg, vertical field of view (square pixels)
+  double fovy_deg = 60.0;  // deg, vertical field of view (square pixels)
   double rate = 20.0;      // Hz, frames per second
   // m, clip planes of the depth buffer; the valid depth range d_min..d_max is the renderer's
   double znear = 0.04;

@@ -14,6 +14,18 @@ int SensorAddress(const mjModel* m, const char* name) {
 
 }  // namespace
 
+const char* ToString(SimStatus status) {
+  switch (status) {
+    case SimStatus::kOk:
+      return "ok";
+    case SimStatus::kDiverged:
+      return "diverged";
+    case SimStatus::kBufferFull:
+      return "buffer full";
+  }
+  return "unknown";
+}
+
 Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
     : options_(ValidOrThrow(options, "SimOptions")),
       model_(LoadMjcf(BuildMjcf(world, options.vehicle, options.camera, options.start,

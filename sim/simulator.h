@@ -48,6 +48,7 @@ enum class SimStatus {
   kDiverged,    // mujoco met a non-finite state and reset it: the run is void
   kBufferFull,  // more contacts or constraints than <size> holds: contacts were dropped
 };
+const char* ToString(SimStatus status);
 
 // the lockstep loop of one vehicle in one world. each Step() advances physics by one step:
 // collision and kinematics at time t, the flight controller and external forces, then

@@ -106,7 +106,7 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
     x << "      <site name=\"" << name << "\" pos=\"" << Vec(p_B) << "\" quat=\"" << Quat(q_B_C)
       << "\"/>\n"
       << "      <camera name=\"" << name << "\" pos=\"" << Vec(p_B) << "\" quat=\""
-      << Quat(q_B_camera) << "\" fovy=\"" << Num(camera.fovy) << "\"/>\n";
+      << Quat(q_B_camera) << "\" fovy=\"" << Num(camera.fovy_deg) << "\"/>\n";
   }
   x << "    </body>\n"
     << "  </worldbody>\n"

@@ -111,7 +111,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
       const bool is_top = (k == slabs - 1);
       const bool flat = is_top && Chance(rng, spec.flat_slab_fraction);
       const double tilt =
-          (flat ? spec.slab_tilt_min : Between(rng, spec.slab_tilt_min, spec.slab_tilt_max)) * kDeg;
+          (flat ? spec.slab_tilt_min_deg : Between(rng, spec.slab_tilt_min_deg, spec.slab_tilt_max_deg)) * kDeg;
       const Eigen::Vector2d half =
           inner.cwiseProduct(Eigen::Vector2d(Between(rng, 0.8, 1.0), Between(rng, 0.8, 1.0)));
       const Eigen::Vector2d offset =

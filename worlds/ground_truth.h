@@ -17,7 +17,7 @@ struct GroundTruthOptions {
   double cell = 0.05;    // m, side of a map cell
   SafetyOptions safety;  // when a cell is safe to land on
 
-  std::string Validate() const;  // "" or the first offending field, e.g. "safety.max_slope ..."
+  std::string Validate() const;  // "" or the first offending field, e.g. "safety.max_slope_deg ..."
 };
 
 // the world's true surface and where it is safe to land, for scoring and detector evaluation.

@@ -93,7 +93,7 @@ void SaveGroundTruth(const GroundTruth& gt, const std::filesystem::path& dir) {
        {{"file", "gt_safety.png"},
         {"safe_value", 255},
         {"footprint_radius", s.footprint_radius},
-        {"max_slope_deg", s.max_slope},
+        {"max_slope_deg", s.max_slope_deg},
         {"max_roughness", s.max_roughness},
         {"max_protrusion", s.max_protrusion},
         {"safe_fraction", gt.SafeFraction()}}},

@@ -15,8 +15,8 @@ std::string SafetyOptions::Validate() const {
   if (!IsPositive(footprint_radius) || footprint_radius > 20.0) {
     return FieldError("footprint_radius", footprint_radius, "must be in (0, 20]");
   }
-  if (!IsNonNegative(max_slope) || max_slope >= 90.0) {
-    return FieldError("max_slope", max_slope, "must be in [0, 90) deg");
+  if (!IsNonNegative(max_slope_deg) || max_slope_deg >= 90.0) {
+    return FieldError("max_slope_deg", max_slope_deg, "must be in [0, 90) deg");
   }
   if (!IsNonNegative(max_roughness))
     return FieldError("max_roughness", max_roughness, "must be >= 0");
@@ -72,7 +72,7 @@ SafetyMaps ComputeSafety(const cv::Mat& height, const MapFrame& frame,
   out.roughness.create(frame.rows, frame.cols, CV_32F);
   out.protrusion.create(frame.rows, frame.cols, CV_32F);
   out.safe = cv::Mat::zeros(frame.rows, frame.cols, CV_8U);
-  const double tan_max = std::tan(options.max_slope * M_PI / 180.0);
+  const double tan_max = std::tan(options.max_slope_deg * M_PI / 180.0);
   double m_z = 0, m_xz = 0, m_yz = 0;
   // sums of z, x z and y z over the disc around (r, c) (x, y relative to the cell's centre);
   // false when a disc cell has no surface

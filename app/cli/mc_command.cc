@@ -40,7 +40,7 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
   const worlds::World world = run::BuildWorld(source);
   // the same safety rule the episodes are scored with
   worlds::GroundTruthOptions options;
-  options.safety.max_slope = first.scenario->success.max_slope_deg;
+  options.safety.max_slope_deg = first.scenario->success.max_slope_deg;
   options.safety.footprint_radius = first.scenario->onboard.footprint_radius;
   const worlds::GroundTruth truth = worlds::GroundTruth::FromWorld(world.mjcf, world.area, options);
 

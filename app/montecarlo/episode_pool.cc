@@ -29,6 +29,18 @@ std::string FormatSeconds(double s) {
 
 }  // namespace
 
+const char* ToString(EpisodeStatus status) {
+  switch (status) {
+    case EpisodeStatus::kCompleted:
+      return "completed";
+    case EpisodeStatus::kBadInput:
+      return "bad input";
+    case EpisodeStatus::kError:
+      return "error";
+  }
+  return "unknown";
+}
+
 std::string LastLine(const std::filesystem::path& path, size_t max_chars) {
   std::ifstream in(path, std::ios::binary);
   std::string line, last;

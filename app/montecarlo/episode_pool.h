@@ -27,6 +27,7 @@ enum class EpisodeStatus {
   kBadInput,   // exit 2: the episode rejected its scenario or options
   kError,      // crash, hang, out of memory, internal error, missing result: see message
 };
+const char* ToString(EpisodeStatus status);
 
 struct EpisodeOutcome {
   int id = 0;

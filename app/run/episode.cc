@@ -76,7 +76,7 @@ Episode::Episode(const scenario::Scenario& scenario, worlds::World world)
   sim_ = std::make_unique<sim::Simulator>(scenario_.sim, world_.mjcf);
   // the static geoms of the compiled model are the world; the vehicle moves and is left out
   worlds::GroundTruthOptions truth_options;
-  truth_options.safety.max_slope = scenario_.success.max_slope_deg;
+  truth_options.safety.max_slope_deg = scenario_.success.max_slope_deg;
   truth_options.safety.footprint_radius = scenario_.onboard.footprint_radius;
   ground_truth_ = std::make_unique<worlds::GroundTruth>(
       worlds::GroundTruth::FromModel(sim_->model(), world_.area, truth_options));

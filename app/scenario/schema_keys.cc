@@ -165,9 +165,9 @@ void DeclareWorld(Schema& s) {
   Add(s, "world.slab_count_max", F(scenario.world.spec.slab_count_max), "", ">= 1",
       "pancaked slabs per building");
   Add(s, "world.slab_thickness", F(scenario.world.spec.slab_thickness), "m", "> 0", "");
-  Add(s, "world.slab_tilt_min", F(scenario.world.spec.slab_tilt_min), "deg", ">= 0",
+  Add(s, "world.slab_tilt_min_deg", F(scenario.world.spec.slab_tilt_min_deg), "deg", ">= 0",
       "slab tilt range: flat slabs are the real landing sites");
-  Add(s, "world.slab_tilt_max", F(scenario.world.spec.slab_tilt_max), "deg", ">= slab_tilt_min",
+  Add(s, "world.slab_tilt_max_deg", F(scenario.world.spec.slab_tilt_max_deg), "deg", ">= slab_tilt_min_deg",
       "");
   Add(s, "world.flat_slab_fraction", F(scenario.world.spec.flat_slab_fraction), "", "0..1",
       "share of top slabs that lie flat");
@@ -257,7 +257,7 @@ void DeclareVehicle(Schema& s) {
       "optical centres below the body origin");
   Add(s, "camera.width", F(scenario.sim.camera.width), "px", "16..4096", "");
   Add(s, "camera.height", F(scenario.sim.camera.height), "px", "16..4096", "");
-  Add(s, "camera.fovy", F(scenario.sim.camera.fovy), "deg", "(0, 170)", "vertical field of view");
+  Add(s, "camera.fovy_deg", F(scenario.sim.camera.fovy_deg), "deg", "(0, 170)", "vertical field of view");
   Add(s, "camera.rate", F(scenario.sim.camera.rate), "Hz", "> 0", "stereo frames per second");
   Add(s, "camera.znear", F(scenario.sim.camera.znear), "m", "> 0", "depth buffer near clip");
   Add(s, "camera.zfar", F(scenario.sim.camera.zfar), "m", "> znear", "depth buffer far clip");

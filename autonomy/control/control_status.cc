@@ -2,7 +2,7 @@
 
 namespace lander::control {
 
-std::string_view ToString(ControlStatus status) {
+const char* ToString(ControlStatus status) {
   switch (status) {
     case ControlStatus::kOk:
       return "ok";

@@ -14,6 +14,6 @@ enum class ControlStatus {
   kEstimateUnhealthy,    // the estimator flags itself unhealthy; control goes on regardless
 };
 
-std::string_view ToString(ControlStatus status);
+const char* ToString(ControlStatus status);
 
 }  // namespace lander::control

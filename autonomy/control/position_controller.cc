@@ -17,7 +17,7 @@ bool IsFinite(const msgs::StateEstimate& e) {
 
 }  // namespace
 
-std::string_view ToString(ControlMode mode) {
+const char* ToString(ControlMode mode) {
   switch (mode) {
     case ControlMode::kIdle:
       return "idle";

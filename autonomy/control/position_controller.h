@@ -24,7 +24,7 @@ enum class ControlMode {
   kLanded,        // touchdown detected, motors off
 };
 
-std::string_view ToString(ControlMode mode);
+const char* ToString(ControlMode mode);
 
 // what the last Update did.
 struct ControllerSummary {

@@ -19,6 +19,20 @@ constexpr int kP = 0, kV = 3, kTheta = 6, kBa = 9, kBg = 12, kBaro = 15, kPkf = 
 
 }  // namespace
 
+const char* ToString(UpdateStatus status) {
+  switch (status) {
+    case UpdateStatus::kFused:
+      return "fused";
+    case UpdateStatus::kRejected:
+      return "rejected";
+    case UpdateStatus::kNotReady:
+      return "not ready";
+    case UpdateStatus::kInvalid:
+      return "invalid";
+  }
+  return "unknown";
+}
+
 Eskf::Eskf(const EskfOptions& options) : options_(options) { ValidOrThrow(options, "EskfOptions"); }
 
 void Eskf::Initialize(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W,

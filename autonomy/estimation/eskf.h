@@ -18,6 +18,7 @@ enum class UpdateStatus {
   kNotReady,  // the filter is not initialised yet
   kInvalid,   // the measurement itself says it is invalid (e.g. a GPS fix during a dropout)
 };
+const char* ToString(UpdateStatus status);
 
 // counts per aiding source, for telemetry and tests
 struct UpdateCounts {

@@ -27,6 +27,18 @@ constexpr int kGridCell = 32;  // px, cell of the keypoint grid the guided match
 
 }  // namespace
 
+const char* ToString(VoStatus status) {
+  switch (status) {
+    case VoStatus::kTracking:
+      return "tracking";
+    case VoStatus::kNewKeyframe:
+      return "new keyframe";
+    case VoStatus::kFailed:
+      return "failed";
+  }
+  return "unknown";
+}
+
 std::string StereoVoOptions::Validate() const {
   if (max_features < 10) return FieldError("max_features", max_features, "must be >= 10");
   if (fast_threshold < 1) return FieldError("fast_threshold", fast_threshold, "must be >= 1");

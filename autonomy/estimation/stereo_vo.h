@@ -66,6 +66,7 @@ enum class VoStatus {
                  // no motion is known across it
   kFailed,       // too few features or inliers (e.g. textureless ground): nothing reported
 };
+const char* ToString(VoStatus status);
 
 struct VoResult {
   VoStatus status = VoStatus::kFailed;

@@ -77,6 +77,20 @@ MeshWriteResult Fail(MeshWriteStatus status, const std::string& path, const std:
 
 }  // namespace
 
+const char* ToString(MeshWriteStatus status) {
+  switch (status) {
+    case MeshWriteStatus::kOk:
+      return "ok";
+    case MeshWriteStatus::kUnknownFormat:
+      return "unknown format";
+    case MeshWriteStatus::kInvalidMesh:
+      return "invalid mesh";
+    case MeshWriteStatus::kWriteFailed:
+      return "write failed";
+  }
+  return "unknown";
+}
+
 MeshWriteResult WriteMesh(const TriangleMesh& mesh, const std::string& path) {
   const std::string extension = Lowercase(std::filesystem::path(path).extension().string());
   const char* format = extension == ".ply" ? "ply" : extension == ".glb" ? "glb2" : nullptr;

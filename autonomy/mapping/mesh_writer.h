@@ -12,6 +12,7 @@ enum class MeshWriteStatus {
   kInvalidMesh,    // no triangles, or a triangle indexes a missing vertex
   kWriteFailed,    // assimp could not write the file (e.g. no such directory, no permission)
 };
+const char* ToString(MeshWriteStatus status);
 
 struct MeshWriteResult {
   MeshWriteStatus status = MeshWriteStatus::kOk;

@@ -95,6 +95,16 @@ std::string CheckInput(const cv::Mat& depth, const cv::Mat& left, const msgs::Ca
 
 }  // namespace
 
+const char* ToString(TsdfStatus status) {
+  switch (status) {
+    case TsdfStatus::kOk:
+      return "ok";
+    case TsdfStatus::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown";
+}
+
 TsdfIntegrateResult TsdfMap::Integrate(const cv::Mat& depth, const cv::Mat& left,
                                        const msgs::CameraIntrinsics& K,
                                        const Eigen::Isometry3d& T_W_C) {

@@ -53,6 +53,7 @@ enum class TsdfStatus {
   kOk,
   kInvalidInput,  // wrong image type or size, bad intrinsics or a non-finite pose; nothing fused
 };
+const char* ToString(TsdfStatus status);
 
 struct TsdfIntegrateResult {
   TsdfStatus status = TsdfStatus::kOk;

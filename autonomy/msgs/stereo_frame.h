@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <opencv2/core/mat.hpp>
 
 namespace lander::msgs {
@@ -13,6 +14,20 @@ struct CameraIntrinsics {
   double fy = 0.0;  // px
   double cx = 0.0;  // px, principal point column
   double cy = 0.0;  // px, principal point row
+
+  // square pixels for a vertical field of view of fovy_deg spanning the image edge to edge (as a
+  // mujoco camera draws it, DESIGN.md): f = (H/2) / tan(fovy/2), principal point at the centre of
+  // the pixel grid ((W-1)/2, (H-1)/2)
+  static CameraIntrinsics FromFovy(int width, int height, double fovy_deg) {
+    CameraIntrinsics k;
+    k.width = width;
+    k.height = height;
+    k.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
+    k.fx = k.fy;
+    k.cx = 0.5 * (width - 1);
+    k.cy = 0.5 * (height - 1);
+    return k;
+  }
 };
 
 // one synchronised, rectified stereo pair from the downward camera.

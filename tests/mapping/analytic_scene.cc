@@ -104,14 +104,4 @@ Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& targ
   return T;
 }
 
-msgs::CameraIntrinsics Pinhole(int width, int height, double fovy_deg) {
-  msgs::CameraIntrinsics K;
-  K.width = width;
-  K.height = height;
-  K.fx = K.fy = 0.5 * height / std::tan(0.5 * fovy_deg * M_PI / 180.0);
-  K.cx = 0.5 * (width - 1);
-  K.cy = 0.5 * (height - 1);
-  return K;
-}
-
 }  // namespace lander::mapping

@@ -38,7 +38,4 @@ Frame Render(const AnalyticScene& scene, const msgs::CameraIntrinsics& K,
 // (opencv optical frame: x right, y down, z forward)
 Eigen::Isometry3d LookAt(const Eigen::Vector3d& eye, const Eigen::Vector3d& target);
 
-// square-pixel intrinsics of a width x height image with vertical field of view fovy (deg)
-msgs::CameraIntrinsics Pinhole(int width, int height, double fovy_deg);
-
 }  // namespace lander::mapping

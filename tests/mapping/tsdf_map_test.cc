@@ -34,7 +34,7 @@ double MedianDistance(const TriangleMesh& mesh, const AnalyticScene& scene) {
 
 TsdfMap Fuse(const AnalyticScene& scene, const std::vector<Eigen::Isometry3d>& poses,
              const TsdfMapOptions& options = {}) {
-  const msgs::CameraIntrinsics K = Pinhole(320, 240, 60.0);
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   TsdfMap map(options);
   for (const Eigen::Isometry3d& T_W_C : poses) {
     const Frame f = Render(scene, K, T_W_C);
@@ -208,7 +208,7 @@ TEST(TsdfMap, SameFramesGiveTheSameMeshWithAnyThreadCount) {
 
 TEST(TsdfMap, DepthOutsideTheRangeAndInvalidInputAreNotFused) {
   AnalyticScene scene;
-  const msgs::CameraIntrinsics K = Pinhole(160, 120, 60.0);
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   const Eigen::Isometry3d T = LookAt({0, 0, 6}, {0, 0, 0});
   const Frame f = Render(scene, K, T);
   TsdfMapOptions near;
@@ -236,7 +236,7 @@ TEST(TsdfMap, DepthOutsideTheRangeAndInvalidInputAreNotFused) {
 
 TEST(TsdfMap, GreyImagesColourTheMeshGrey) {
   AnalyticScene scene;
-  const msgs::CameraIntrinsics K = Pinhole(160, 120, 60.0);
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   const Eigen::Isometry3d T = LookAt({0, 0, 6}, {0, 0, 0});
   const Frame f = Render(scene, K, T);
   TsdfMap map{TsdfMapOptions{}};

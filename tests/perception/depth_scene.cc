@@ -69,17 +69,6 @@ double HitColumns(const Columns& c, const Eigen::Vector3d& o, const Eigen::Vecto
 
 }  // namespace
 
-msgs::CameraIntrinsics Intrinsics(int width, int height, double fovy_deg) {
-  msgs::CameraIntrinsics k;
-  k.width = width;
-  k.height = height;
-  k.fy = (height / 2.0) / std::tan(fovy_deg * M_PI / 360.0);
-  k.fx = k.fy;
-  k.cx = (width - 1) / 2.0;
-  k.cy = (height - 1) / 2.0;
-  return k;
-}
-
 Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p_W, double roll_deg) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.translation() = p_W;

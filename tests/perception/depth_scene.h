@@ -37,9 +37,6 @@ struct Scene {
   std::optional<Columns> columns;
 };
 
-// square pixels, principal point at the centre, the simulator's convention fy = (H/2)/tan(fovy/2)
-msgs::CameraIntrinsics Intrinsics(int width, int height, double fovy_deg = 60.0);
-
 // T_W_C of a camera at p_W looking straight down (180 deg about x), then rolled by roll_deg about
 // the world x axis (the vehicle banking)
 Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p_W, double roll_deg = 0.0);

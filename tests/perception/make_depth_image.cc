@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
   namespace t = lander::perception::testing;
   const std::string kind = argv[1];
-  const auto k = t::Intrinsics(320, 240);  // fx = fy = 207.85, cx = 159.5, cy = 119.5
+  const auto k = lander::msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);  // fx = fy = 207.85, cx = 159.5, cy = 119.5
   t::Scene scene{{t::Plane{}}, {t::Box{{1.0, 0.5, 0.0}, {1.5, 1.0, 0.5}}}, {}};
   const cv::Mat metres = t::RenderDepth(scene, k, t::LookingDown({0, 0, 10}));
   cv::Mat image;
@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     world.boxes = {{{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}},
                    {{2.0, 2.0, 0.0}, {2.5, 2.5, 0.5}},
                    {{-1.0, 3.0, 0.0}, {-0.2, 3.6, 0.8}}};
-    image = t::RenderDepth(world, t::Intrinsics(640, 480), t::LookingDown({0, 0, 10}, 3.0));
+    image = t::RenderDepth(world, lander::msgs::CameraIntrinsics::FromFovy(640, 480, 60.0), t::LookingDown({0, 0, 10}, 3.0));
   } else if (kind == "rgb") {
     image = cv::Mat(240, 320, CV_8UC3, cv::Scalar(100, 50, 20));
   } else {

@@ -17,7 +17,6 @@ namespace lander::perception {
 namespace {
 
 using testing::Box;
-using testing::Intrinsics;
 using testing::LookingDown;
 using testing::Plane;
 using testing::RenderDepth;
@@ -48,7 +47,7 @@ PaperDetectorOptions WithLayers() {
 }
 
 TEST(NoisyDepth, AFiveDegreePlaneIsSafeAndItsSlopeIsMeasured) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   PaperDetector detector(WithLayers());
   for (const double roll : {0.0, 10.0}) {
     const FrameResult r =
@@ -75,7 +74,7 @@ TEST(NoisyDepth, AFiveDegreePlaneIsSafeAndItsSlopeIsMeasured) {
 }
 
 TEST(NoisyDepth, ATwentyFiveDegreePlaneIsNot) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   PaperDetector detector;
   for (const double roll : {0.0, 10.0}) {
     const FrameResult r = detector.Detect(
@@ -88,7 +87,7 @@ TEST(NoisyDepth, ATwentyFiveDegreePlaneIsNot) {
 }
 
 TEST(NoisyDepth, AThirtyCentimetreStepIsAnEdgeNoFootprintCrosses) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   const Eigen::Isometry3d T_W_C = LookingDown({0, 0, 10});
   // ground at z = 0 for x < 0, a 0.3 m higher level for x >= 0
   const Scene scene{{Plane{}}, {Box{{0.0, -50.0, 0.0}, {50.0, 50.0, 0.3}}}, {}};
@@ -119,7 +118,7 @@ TEST(NoisyDepth, AThirtyCentimetreStepIsAnEdgeNoFootprintCrosses) {
 // as on exact depth: unknown ground may hold an obstacle (a matcher drops occluded ground and
 // thin things its speckle filter removed), so every hole, however small, keeps a footprint away
 TEST(NoisyDepth, HolesNeverBecomeSitesAndKeepAFootprintAway) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   FrameInput in = NoisyFrame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));
   cv::circle(in.depth, {200, 240}, 30, cv::Scalar(std::nan("")), cv::FILLED);
   for (int i = 0; i < 12; ++i)
@@ -148,7 +147,7 @@ TEST(NoisyDepth, HolesNeverBecomeSitesAndKeepAFootprintAway) {
 }
 
 TEST(NoisyDepth, OnExactDepthTheDetectorIsUnchanged) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   Scene world;
   world.planes.push_back(Plane{});
   world.columns = testing::RandomColumns({-7.5, -5.5}, 30, 55, 0.2, 0.6, 11);
@@ -175,7 +174,7 @@ TEST(NoisyDepth, OnExactDepthTheDetectorIsUnchanged) {
 // lag-2 difference is sqrt(2) sigma f / (2 D), and over boxes of side b it is
 // sqrt(2) (sigma / b) f / ((b + 1) D); the chosen box is the smallest odd one within the bound
 TEST(SurfaceScale, MeasuresTheSlopeNoiseOfKnownNoiseAndPicksTheSmallestBoxWithinTheBound) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   const double depth = 10.0, sigma = 0.05;
   cv::Mat d(k.height, k.width, CV_32F);
   std::mt19937 rng(7);
@@ -211,7 +210,7 @@ TEST(SurfaceScale, MeasuresTheSlopeNoiseOfKnownNoiseAndPicksTheSmallestBoxWithin
 }
 
 TEST(SurfaceScale, ExactDepthNeedsNoAveraging) {
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   const cv::Mat d = RenderDepth({{TiltedPlane(20.0)}, {}, {}}, k, LookingDown({0, 0, 10}, 5.0));
   SurfaceScaleOptions options;
   options.focal_px = k.fx;

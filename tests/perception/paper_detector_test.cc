@@ -12,7 +12,6 @@ namespace lander::perception {
 namespace {
 
 using testing::Box;
-using testing::Intrinsics;
 using testing::LookingDown;
 using testing::Plane;
 using testing::RenderDepth;
@@ -44,7 +43,7 @@ double BorderDistance(int u, int v, int cols, int rows) {
 }
 
 TEST(PaperDetector, LevelPlaneHasSitesEverywhereButWithinTheFootprintOfTheBorder) {
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   const FrameInput in = Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));
   PaperDetector detector(WithLayers());
   const FrameResult r = detector.Detect(in);
@@ -69,7 +68,7 @@ class TiltedPlaneTest : public ::testing::TestWithParam<double> {};  // camera r
 
 TEST_P(TiltedPlaneTest, TenDegreesGivesSitesTwentyDoesNot) {
   const double roll = GetParam();
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   const Eigen::Isometry3d T_W_C = LookingDown({0, 0, 10}, roll);
   PaperDetector detector(WithLayers());
 
@@ -89,7 +88,7 @@ TEST_P(TiltedPlaneTest, TenDegreesGivesSitesTwentyDoesNot) {
 INSTANTIATE_TEST_SUITE_P(CameraLevelAndRolled, TiltedPlaneTest, ::testing::Values(0.0, 10.0));
 
 TEST(PaperDetector, SteepnessScoreIsTheGaussianOfTheWorldFrameSlope) {
-  const auto k = Intrinsics(160, 120);
+  const auto k = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   PaperDetector detector(WithLayers());
   for (const double roll : {0.0, 10.0}) {
     const FrameResult r =
@@ -108,7 +107,7 @@ double DistanceToBox(const Eigen::Vector3d& p, const Box& b) {
 }
 
 TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
-  const auto k = Intrinsics(640, 480);
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   const Box box{{1.0, 0.5, 0.0}, {1.5, 1.0, 0.5}};
   const Eigen::Isometry3d T_W_C = LookingDown({0, 0, 10});
   const FrameInput in = Frame({{Plane{}}, {box}, {}}, k, T_W_C);
@@ -145,7 +144,7 @@ TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
 }
 
 TEST(PaperDetector, NanHolesNeverBecomeSitesAndKeepAFootprintAway) {
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   FrameInput in = Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));
   cv::circle(in.depth, {100, 120}, 15, cv::Scalar(std::nan("")), cv::FILLED);
   for (int i = 0; i < 40; ++i) in.depth.at<float>((i * 37) % 240, (i * 91) % 320) = std::nanf("");
@@ -171,7 +170,7 @@ TEST(PaperDetector, NanHolesNeverBecomeSitesAndKeepAFootprintAway) {
 TEST(PaperDetector, DegenerateImagesGiveEmptyResults) {
   PaperDetector detector;
   FrameInput in;
-  in.intrinsics = Intrinsics(64, 48);
+  in.intrinsics = msgs::CameraIntrinsics::FromFovy(64, 48, 60.0);
   in.depth = cv::Mat(48, 64, CV_32F, cv::Scalar(std::nan("")));
   FrameResult r = detector.Detect(in);
   EXPECT_EQ(r.status, FrameStatus::kNoValidDepth);
@@ -179,13 +178,13 @@ TEST(PaperDetector, DegenerateImagesGiveEmptyResults) {
   EXPECT_NE(r.message.find("no sites"), std::string::npos) << r.message;
 
   for (const int size : {1, 2, 4}) {
-    in.intrinsics = Intrinsics(size, size);
+    in.intrinsics = msgs::CameraIntrinsics::FromFovy(size, size, 60.0);
     in.depth = cv::Mat(size, size, CV_32F, cv::Scalar(10.0f));
     r = detector.Detect(in);
     EXPECT_EQ(r.status, FrameStatus::kImageTooSmall) << size;
     EXPECT_TRUE(r.dense.empty());
   }
-  in.intrinsics = Intrinsics(5, 5);
+  in.intrinsics = msgs::CameraIntrinsics::FromFovy(5, 5, 60.0);
   in.depth = cv::Mat(5, 5, CV_32F, cv::Scalar(10.0f));
   r = detector.Detect(in);
   EXPECT_EQ(r.status, FrameStatus::kOk) << r.message;
@@ -195,7 +194,7 @@ TEST(PaperDetector, DegenerateImagesGiveEmptyResults) {
 TEST(PaperDetector, BadInputIsReportedNotThrown) {
   PaperDetector detector;
   FrameInput in;
-  in.intrinsics = Intrinsics(64, 48);
+  in.intrinsics = msgs::CameraIntrinsics::FromFovy(64, 48, 60.0);
   in.depth = cv::Mat(48, 64, CV_64F, cv::Scalar(10.0));
   FrameResult r = detector.Detect(in);
   EXPECT_EQ(r.status, FrameStatus::kInvalidInput);
@@ -212,13 +211,13 @@ TEST(PaperDetector, BadInputIsReportedNotThrown) {
   r = detector.Detect(in);
   EXPECT_NE(r.message.find("intrinsics.fx"), std::string::npos) << r.message;
 
-  in.intrinsics = Intrinsics(65, 48);
+  in.intrinsics = msgs::CameraIntrinsics::FromFovy(65, 48, 60.0);
   r = detector.Detect(in);
   EXPECT_NE(r.message.find("does not match"), std::string::npos) << r.message;
 }
 
 TEST(PaperDetector, EveryStageIsTimedInTableOrder) {
-  const auto k = Intrinsics(160, 120);
+  const auto k = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   PaperDetector detector;
   const FrameResult r = detector.Detect(Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10})));
   const char* stages[] = {"depth_accuracy", "flatness",  "steepness",
@@ -233,7 +232,7 @@ TEST(PaperDetector, EveryStageIsTimedInTableOrder) {
 }
 
 TEST(PaperDetector, IsDeterministic) {
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   const FrameInput in =
       Frame({{Plane{}}, {Box{{1, 0.5, 0}, {1.5, 1, 0.5}}}, {}}, k, LookingDown({0.3, -0.2, 8}, 5));
   PaperDetector a, b;
@@ -248,7 +247,7 @@ TEST(PaperDetector, IsDeterministic) {
 }
 
 TEST(PaperDetector, LargerFootprintNeverAddsCandidates) {
-  const auto k = Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   FrameInput in =
       Frame({{Plane{}}, {Box{{1, 0.5, 0}, {1.5, 1, 0.5}}}, {}}, k, LookingDown({0, 0, 10}));
   PaperDetector detector;

@@ -37,7 +37,7 @@ const BenchScene& Scene() {
     world.boxes.push_back({{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}});                  // a roof
     world.boxes.push_back({{2.0, 2.0, 0.0}, {2.5, 2.5, 0.5}});
     world.boxes.push_back({{-1.0, 3.0, 0.0}, {-0.2, 3.6, 0.8}});
-    s.frame.intrinsics = testing::Intrinsics(640, 480);
+    s.frame.intrinsics = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
     s.frame.T_W_C = testing::LookingDown({0.0, 0.0, 10.0}, 3.0);
     s.frame.depth = testing::RenderDepth(world, s.frame.intrinsics, s.frame.T_W_C);
     s.frame.vehicle_p_W = s.frame.T_W_C.translation();

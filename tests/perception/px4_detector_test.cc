@@ -11,7 +11,7 @@ namespace {
 // PX4's n_points_threshold of 100 points a 0.25 m cell wants a dense cloud: 640x480 at 6 m
 FrameInput Frame(const testing::Scene& scene, const Eigen::Vector3d& camera_p_W) {
   FrameInput in;
-  in.intrinsics = testing::Intrinsics(640, 480);
+  in.intrinsics = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   in.T_W_C = testing::LookingDown(camera_p_W);
   in.depth = testing::RenderDepth(scene, in.intrinsics, in.T_W_C);
   in.vehicle_p_W = camera_p_W;

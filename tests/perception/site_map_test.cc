@@ -45,7 +45,7 @@ TEST(SiteMap, TheSameSiteSeenInManyFramesStaysOneEntry) {
 }
 
 TEST(SiteMap, ManyFramesOfOnePlaneDoNotGrowTheList) {
-  const auto k = testing::Intrinsics(320, 240);
+  const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   SitePipeline pipeline(PerceptionOptions{});
   testing::Scene scene{{testing::Plane{}}, {}, {}};
   size_t after_first = 0;

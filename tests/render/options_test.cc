@@ -65,7 +65,7 @@ TEST(Options, RigRejectsInvalidOptionsNamingTheField) {
         << e.what();
   }
   sim::StereoCameraOptions camera = scene.camera;
-  camera.fovy = -5.0;
+  camera.fovy_deg = -5.0;
   EXPECT_THROW(StereoRig(scene.model.get(), camera, StereoRigOptions{}, 0), std::invalid_argument);
 }
 

@@ -25,7 +25,7 @@ int CountValid(const cv::Mat& depth) { return cv::countNonZero(depth == depth); 
 TEST(StereoRig, FrameCarriesTheModelsGeometry) {
   sim::StereoCameraOptions camera;
   camera.baseline = 0.15;
-  camera.fovy = 50.0;
+  camera.fovy_deg = 50.0;
   TestScene scene = MakeScene(sim::FlatWorld(), camera);
   scene.PlaceLeftCamera(Eigen::Vector3d(1, 2, 6), 0.7);
   StereoRig rig(scene.model.get(), camera, StereoRigOptions{}, 0);

@@ -25,7 +25,7 @@ worlds::GroundTruth Plane(double slope_deg) {
       height.at<float>(r, c) =
           static_cast<float>(std::tan(slope_deg * kDeg) * frame.CellCentre(r, c).x());
   worlds::GroundTruthOptions options;
-  options.safety.max_slope = 15.0;
+  options.safety.max_slope_deg = 15.0;
   return worlds::GroundTruth::FromHeightMap(height, frame, options);
 }
 

@@ -36,8 +36,8 @@ TEST(WorldSpec, InvalidFieldsAreNamed) {
   s.size_x = -5;
   EXPECT_EQ(s.Validate().rfind("size_x", 0), 0u) << s.Validate();
   s = WorldSpec{};
-  s.slab_tilt_max = s.slab_tilt_min - 1;
-  EXPECT_EQ(s.Validate().rfind("slab_tilt_max", 0), 0u) << s.Validate();
+  s.slab_tilt_max_deg = s.slab_tilt_min_deg - 1;
+  EXPECT_EQ(s.Validate().rfind("slab_tilt_max_deg", 0), 0u) << s.Validate();
   s = WorldSpec{};
   s.debris_size_min = std::nan("");
   EXPECT_EQ(s.Validate().rfind("debris_size_min", 0), 0u) << s.Validate();
@@ -48,8 +48,8 @@ TEST(WorldSpec, InvalidFieldsAreNamed) {
   s.ground_cell = 1e-4;  // a heightfield of 3.6e11 samples
   EXPECT_EQ(s.Validate().rfind("ground_cell", 0), 0u) << s.Validate();
   GroundTruthOptions g;
-  g.safety.max_slope = 95;
-  EXPECT_EQ(g.Validate().rfind("safety.max_slope", 0), 0u) << g.Validate();
+  g.safety.max_slope_deg = 95;
+  EXPECT_EQ(g.Validate().rfind("safety.max_slope_deg", 0), 0u) << g.Validate();
 }
 
 TEST(WorldSpec, PresetsDiffer) {
@@ -62,14 +62,14 @@ TEST(WorldSpec, PresetsDiffer) {
 
 TEST(WorldSpec, OverridesSetFieldsByName) {
   WorldSpec s = Preset("collapsed_block");
-  ApplyOverrides(s, {"seed=42", "building_count=3", "slab_tilt_max=20.5", "size_x=40"});
+  ApplyOverrides(s, {"seed=42", "building_count=3", "slab_tilt_max_deg=20.5", "size_x=40"});
   EXPECT_EQ(s.seed, 42u);
   EXPECT_EQ(s.building_count, 3);
-  EXPECT_DOUBLE_EQ(s.slab_tilt_max, 20.5);
+  EXPECT_DOUBLE_EQ(s.slab_tilt_max_deg, 20.5);
   EXPECT_DOUBLE_EQ(s.size_x, 40.0);
   // a range may be moved in two steps that are only valid together
-  ApplyOverrides(s, {"slab_tilt_min=30", "slab_tilt_max=40"});
-  EXPECT_DOUBLE_EQ(s.slab_tilt_min, 30.0);
+  ApplyOverrides(s, {"slab_tilt_min_deg=30", "slab_tilt_max_deg=40"});
+  EXPECT_DOUBLE_EQ(s.slab_tilt_min_deg, 30.0);
   for (const std::string& key : OverrideKeys()) EXPECT_FALSE(key.empty());
 }
 
