@@ -16,6 +16,4 @@ add_subdirectory(scenario)
 add_subdirectory(scenarios)
 add_subdirectory(montecarlo)
 
-add_test(NAME autonomy.no_simulator_includes
-  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/autonomy_boundary_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(autonomy.no_simulator_includes PROPERTIES LABELS boundary)
+add_subdirectory(layering)
