@@ -7,6 +7,7 @@
 namespace lander::sim {
 std::string SimOptions::Validate() const {
   if (!IsPositive(physics_rate)) return FieldError("physics_rate", physics_rate, "must be > 0");
+  if (max_contacts < 1) return FieldError("max_contacts", max_contacts, "must be >= 1");
   if (!IsPositive(setpoint_rate) || setpoint_rate > 100.0) {
     return FieldError("setpoint_rate", setpoint_rate,
                       "must be in (0, 100]: the flight controller accepts up to 100 Hz");

@@ -22,6 +22,9 @@ struct SimOptions {
   double physics_rate = 500.0;  // Hz, mujoco steps per second; the flight controller runs with it
   double setpoint_rate = 50.0;  // Hz, how often the pilot is asked for a setpoint (<= 100)
   StartPose start;              // where the vehicle rests at t = 0
+  // contacts the physics holds per step (mujoco's nconmax, 4 constraint rows each); more are
+  // dropped and void the run (SimStatus::kBufferFull)
+  int max_contacts = kDefaultMaxContacts;
 
   VehicleOptions vehicle;
   StereoCameraOptions camera;

@@ -1,5 +1,6 @@
 #include "sim/simulator.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 #include "core/validation.h"
@@ -29,7 +30,7 @@ const char* ToString(SimStatus status) {
 Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
     : options_(ValidOrThrow(options, "SimOptions")),
       model_(LoadMjcf(BuildMjcf(world, options.vehicle, options.camera, options.start,
-                                1.0 / options.physics_rate),
+                                1.0 / options.physics_rate, options.max_contacts),
                       world.files, "simulation model")),
       data_(mj_makeData(model_.get())),
       vehicle_body_(RequireId(model_.get(), mjOBJ_BODY, mjcf_names::kVehicleBody)),
@@ -94,6 +95,8 @@ StepEvents Simulator::Step() {
   // positions and velocities at t: kinematics, collisions, velocity-stage sensors
   mj_step1(m, d);
   const double t = d->time;
+  peak_contacts_ = std::max(peak_contacts_, d->ncon);
+  peak_constraints_ = std::max(peak_constraints_, d->nefc);
   ReadTruth();
   contacts_.Update(d, t, truth_.v_W);
   ApplyAirForces();
@@ -122,12 +125,14 @@ StepEvents Simulator::Step() {
   events.camera_due = scheduler_.Due(camera_event_, step_);
   events.setpoint_due = scheduler_.Due(setpoint_event_, step_);
 
-  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
-    if (d->warning[w].number > 0) status_ = SimStatus::kDiverged;
-  }
   // a full contact or constraint buffer drops contacts: the vehicle could sink into the ground
   for (int w : {mjWARN_CONTACTFULL, mjWARN_CNSTRFULL}) {
-    if (d->warning[w].number > 0) status_ = SimStatus::kBufferFull;
+    if (d->warning[w].number > 0) contacts_dropped_ = true;
+  }
+  if (contacts_dropped_ && status_ == SimStatus::kOk) status_ = SimStatus::kBufferFull;
+  // the warning counts are cumulative, so once diverged the status stays so
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC}) {
+    if (d->warning[w].number > 0) status_ = SimStatus::kDiverged;
   }
   ++step_;
   return events;

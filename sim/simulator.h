@@ -43,6 +43,8 @@ struct StepEvents {
   bool setpoint_due = false;  // the pilot should send a new setpoint now
 };
 
+// the health of the physics so far. divergence outranks a full buffer: a step where both happen
+// reports kDiverged, and contacts_dropped() still tells of the buffer
 enum class SimStatus {
   kOk,
   kDiverged,    // mujoco met a non-finite state and reset it: the run is void
@@ -72,6 +74,13 @@ class Simulator {
   const ContactReport& contacts() const { return contacts_.report(); }
   const msgs::BatteryStatus battery() const { return battery_.Status(time()); }
   SimStatus status() const { return status_; }
+  // contacts or constraints were dropped at some step (a full buffer); sticky
+  bool contacts_dropped() const { return contacts_dropped_; }
+  // the most contacts and constraint rows any step held, and what the buffers hold
+  int peak_contacts() const { return peak_contacts_; }
+  int peak_constraints() const { return peak_constraints_; }
+  int contact_capacity() const { return model_->nconmax; }
+  int constraint_capacity() const { return model_->njmax; }
 
   const mjModel* model() const { return model_.get(); }
   const mjData* data() const { return data_.get(); }
@@ -108,6 +117,9 @@ class Simulator {
   int64_t step_ = 0;
   VehicleTruth truth_;
   SimStatus status_ = SimStatus::kOk;
+  bool contacts_dropped_ = false;
+  int peak_contacts_ = 0;
+  int peak_constraints_ = 0;
 };
 
 }  // namespace lander::sim

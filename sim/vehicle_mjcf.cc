@@ -34,7 +34,8 @@ std::string Num(double x) {
 }  // namespace
 
 std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
-                      const StereoCameraOptions& camera, const StartPose& start, double timestep) {
+                      const StereoCameraOptions& camera, const StartPose& start, double timestep,
+                      int max_contacts) {
   namespace n = mjcf_names;
   const RotorLayout layout = RotorLayout::QuadX(v.arm_length);
   const double rotor_z = 0.05;  // rotor plane above the body origin
@@ -61,7 +62,7 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
     // heightfield gives up to 50 contacts per geom). only the vehicle collides (the world is
     // static), and 2.2 allocates njmax^2 doubles (efc_AR), so size for the vehicle: 8000 rows
     // cost 512 MB and seconds per load; 2000 cost 32 MB and hold 500 pyramidal contacts
-    << "  <size nconmax=\"500\" njmax=\"2000\"/>\n"
+    << "  <size nconmax=\"" << max_contacts << "\" njmax=\"" << 4 * max_contacts << "\"/>\n"
     << "  <statistic extent=\"1\" center=\"0 0 0\"/>\n"
     << "  <visual>\n"
     << "    <global offwidth=\"" << camera.width << "\" offheight=\"" << camera.height << "\"/>\n"

@@ -32,11 +32,17 @@ struct StartPose {
   double yaw = 0.0;                               // rad, heading of x_B from east, CCW
 };
 
+// contacts mujoco's buffer holds (nconmax; the constraint buffer holds four rows each, a
+// pyramidal contact of condim 3). the most the shipped scenarios ever needed is reported in
+// result.json (physics.peak_contacts); an overflow drops contacts and voids the run
+inline constexpr int kDefaultMaxContacts = 500;
+
 // the whole MJCF document: world plus vehicle (free body, rotors as site actuators with a
 // first-order lag, imu sensors, the stereo cameras), integrated at the given timestep (s).
 // depth-buffer clip planes are absolute metres (the model's extent is fixed at 1), and the
 // off-screen buffer is the camera's size without multisampling, as depth needs
 std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& vehicle,
-                      const StereoCameraOptions& camera, const StartPose& start, double timestep);
+                      const StereoCameraOptions& camera, const StartPose& start, double timestep,
+                      int max_contacts = kDefaultMaxContacts);
 
 }  // namespace lander::sim

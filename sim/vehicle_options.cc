@@ -1,5 +1,8 @@
 #include "sim/vehicle_options.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/validation.h"
 
 namespace lander::sim {
@@ -46,6 +49,10 @@ std::string VehicleOptions::Validate() const {
   }
   if (!IsPositive(foot_friction)) return FieldError("foot_friction", foot_friction, "must be > 0");
   return "";
+}
+
+double VehicleOptions::FootprintRadius() const {
+  return std::max(arm_length + rotor_radius, std::sqrt(2.0) * gear_half_span + foot_radius);
 }
 
 double VehicleOptions::HoverThrustPerRotor() const { return mass * kGravity / 4.0; }

@@ -34,6 +34,10 @@ struct VehicleOptions {
   std::string Validate() const;
 
   double HoverThrustPerRotor() const;  // N, m g / 4
+  // m, radius of the disc the airframe covers seen from above: the rotor tips
+  // (arm_length + rotor_radius) or the feet (gear_half_span on both axes), whichever reach farther.
+  // the grader's footprint: ground truth is judged under it, never under an autonomy option
+  double FootprintRadius() const;
 };
 
 constexpr double kGravity = 9.81;  // m/s^2, magnitude of gravity in W (MJCF uses the same)

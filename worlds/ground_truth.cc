@@ -56,6 +56,7 @@ float GroundTruth::At(const cv::Mat& map, double x, double y) const {
 double GroundTruth::HeightAt(double x, double y) const { return At(height_, x, y); }
 double GroundTruth::SlopeAt(double x, double y) const { return At(safety_.slope, x, y); }
 double GroundTruth::RoughnessAt(double x, double y) const { return At(safety_.roughness, x, y); }
+double GroundTruth::ProtrusionAt(double x, double y) const { return At(safety_.protrusion, x, y); }
 
 bool GroundTruth::SafeAt(double x, double y) const {
   int r, c;

@@ -36,7 +36,8 @@ class GroundTruth {
 
   double HeightAt(double x, double y) const;  // m, surface height of the cell; NaN outside
   double SlopeAt(double x, double y) const;   // deg, of the plane over the footprint; NaN if none
-  double RoughnessAt(double x, double y) const;  // m
+  double RoughnessAt(double x, double y) const;   // m, largest |residual| from that plane
+  double ProtrusionAt(double x, double y) const;  // m, largest residual above it
   bool SafeAt(double x, double y) const;
 
   const MapFrame& frame() const { return frame_; }

@@ -8,6 +8,7 @@
 #include <set>
 
 #include "app/montecarlo/batch.h"
+#include "app/run/grader.h"
 #include "app/run/world_source.h"
 #include "app/scenario/scenario.h"
 #include "worlds/generator.h"
@@ -39,10 +40,8 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
   const scenario::WorldSource& source = first.scenario->world;
   const worlds::World world = run::BuildWorld(source);
   // the same safety rule the episodes are scored with
-  worlds::GroundTruthOptions options;
-  options.safety.max_slope_deg = first.scenario->success.max_slope_deg;
-  options.safety.footprint_radius = first.scenario->onboard.footprint_radius;
-  const worlds::GroundTruth truth = worlds::GroundTruth::FromWorld(world.mjcf, world.area, options);
+  const worlds::GroundTruth truth = worlds::GroundTruth::FromWorld(
+      world.mjcf, world.area, run::GraderTruthOptions(*first.scenario));
 
   mc::SafetyBackdrop backdrop;
   backdrop.safe = truth.safety().safe;

@@ -68,19 +68,25 @@ void PrintSummary(const run::Episode& episode, const nlohmann::ordered_json& res
   const run::EpisodeStats& stats = episode.stats();
   const run::EpisodeTiming& timing = episode.timing();
   const auto& landing = result["landing"];
+  std::printf("lander run %s (seed %llu): %s%s%s\n", episode.scenario().name.c_str(),
+              static_cast<unsigned long long>(episode.scenario().seed),
+              score.success ? "success"
+              : score.error ? "ERROR: "
+                            : "FAILED: ",
+              score.success ? "" : run::ToString(score.reason),
+              score.success ? "" : (" (" + score.detail + ")").c_str());
+  const std::string target = landing["target"] == "launch" ? std::string("the launch point")
+                             : landing["chosen_site_id"].is_null()
+                                 ? std::string("none")
+                                 : "site " + std::to_string(landing["chosen_site_id"].get<int>()) +
+                                       (score.site_gt_safe ? " (gt safe)" : " (gt unsafe)");
   std::printf(
-      "lander run %s (seed %llu): %s%s%s\n", episode.scenario().name.c_str(),
-      static_cast<unsigned long long>(episode.scenario().seed),
-      score.success ? "success" : "FAILED: ", score.success ? "" : run::ToString(score.reason),
-      score.success ? "" : (" (" + score.detail + ")").c_str());
-  std::printf(
-      "  landing: site %s (gt %s), slope %s deg, tilt %s deg, impact %s m/s, %s m from the site\n",
-      landing["chosen_site_id"].is_null()
-          ? "none"
-          : std::to_string(landing["chosen_site_id"].get<int>()).c_str(),
-      score.site_gt_safe ? "safe" : "unsafe", Figure(score.slope_deg, "%.1f").c_str(),
+      "  landing: %s, slope %s deg, roughness %s m, protrusion %s m, tilt %s deg, impact %s m/s, "
+      "bounce %s m, %s m from the target\n",
+      target.c_str(), Figure(score.slope_deg, "%.1f").c_str(),
+      Figure(score.roughness_m, "%.3f").c_str(), Figure(score.protrusion_m, "%.3f").c_str(),
       Figure(score.tilt_deg, "%.1f").c_str(), Figure(score.impact_speed_mps, "%.2f").c_str(),
-      Figure(score.touchdown_error_m, "%.2f").c_str());
+      Figure(score.max_bounce_m, "%.3f").c_str(), Figure(score.touchdown_error_m, "%.2f").c_str());
   std::printf(
       "  mission: trigger %s at %s s, touchdown %s s later, %s Wh; detection precision %s recall "
       "%s; estimate rmse %s m\n",

@@ -27,7 +27,8 @@ nlohmann::json MakeRecord(const Manifest& manifest, const EpisodeKey& key,
   nlohmann::json record;
   if (outcome.status == EpisodeStatus::kCompleted) {
     record = outcome.result;
-    record["status"] = "ok";
+    // an episode that ran to the end may still be void (its physics broke): it says so itself
+    if (!record.contains("status")) record["status"] = "ok";
   } else {
     record["scenario"] = manifest.scenario;
     record["status"] = "error";

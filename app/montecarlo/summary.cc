@@ -66,9 +66,11 @@ std::string IntervalCell(const nlohmann::json& rate) {
 
 const std::vector<std::string>& SummaryMetrics() {
   static const std::vector<std::string> metrics = {
-      "landing.slope_deg",         "landing.tilt_deg",       "landing.impact_speed_mps",
-      "landing.touchdown_error_m", "mission.time_to_land_s", "mission.energy_wh",
-      "detection.precision",       "detection.recall",       "estimation.rmse_m"};
+      "landing.slope_deg",         "landing.roughness_m",      "landing.protrusion_m",
+      "landing.tilt_deg",          "landing.impact_speed_mps", "landing.max_bounce_m",
+      "landing.touchdown_error_m", "mission.time_to_land_s",   "mission.energy_wh",
+      "detection.precision",       "detection.recall",         "estimation.rmse_m",
+      "physics.peak_contacts"};
   return metrics;
 }
 

@@ -5,6 +5,7 @@ lander_add_module(run
     artifacts.cc
     costmap_images.cc
     episode.cc
+    grader.cc
     landing_monitor.cc
     landing_score.cc
     result_json.cc

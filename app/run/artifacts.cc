@@ -102,7 +102,7 @@ cv::Mat TopDownMap(const Episode& episode) {
   if (flown.size() > 1)
     cv::polylines(map, flown, false, cv::Scalar(0, 255, 255), 2 * thick, cv::LINE_AA);
 
-  const double footprint = episode.scenario().onboard.footprint_radius;
+  const double footprint = gt.options().safety.footprint_radius;  // the vehicle's
   const int radius = std::max(3, static_cast<int>(std::lround(footprint * px_per_m)));
   for (const perception::LandingSite& s : episode.onboard().telemetry().sites) {
     const bool safe = gt.SafeAt(s.p_W.x(), s.p_W.y());
@@ -113,8 +113,8 @@ cv::Mat TopDownMap(const Episode& episode) {
                 0.4, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
   }
   const LandingObservation& o = episode.observation();
-  if (o.chosen_site_W) {
-    cv::circle(map, Pixel(f, *o.chosen_site_W), 2 * radius, cv::Scalar(255, 0, 255), 2 * thick,
+  if (o.target != TargetKind::kNone) {
+    cv::circle(map, Pixel(f, o.target_W), 2 * radius, cv::Scalar(255, 0, 255), 2 * thick,
                cv::LINE_AA);
   }
   cv::drawMarker(map, Pixel(f, episode.scenario().sim.start.p_W), cv::Scalar(255, 128, 0),

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "app/run/grader.h"
 #include "app/scoring/safety_grid.h"
 #include "sim/rate_scheduler.h"
 
@@ -53,6 +54,13 @@ bool LandingBegun(const onboard::Telemetry& telemetry) {
   }
 }
 
+// the mission flies back to the launch point, or lands there after doing so (no site chosen)
+bool ReturningToLaunch(const onboard::Telemetry& telemetry) {
+  return !telemetry.chosen_site_id && telemetry.chosen_site_W.allFinite() &&
+         (telemetry.state == MissionState::kReturnToLaunch ||
+          telemetry.state == MissionState::kLanding || telemetry.state == MissionState::kLanded);
+}
+
 mission::OperatorCommand PlannedCommand(const scenario::PlannedTrigger& planned) {
   mission::OperatorCommand command;
   command.t = planned.time_s;
@@ -69,22 +77,20 @@ mission::OperatorCommand PlannedCommand(const scenario::PlannedTrigger& planned)
 }  // namespace
 
 Episode::Episode(const scenario::Scenario& scenario, worlds::World world)
-    : scenario_(scenario),
-      world_(std::move(world)),
-      monitor_(scenario.success, scenario.sim.vehicle.gear_height) {
+    : scenario_(scenario), world_(std::move(world)) {
   const Clock::time_point start = Clock::now();
   sim_ = std::make_unique<sim::Simulator>(scenario_.sim, world_.mjcf);
   // the static geoms of the compiled model are the world; the vehicle moves and is left out
-  worlds::GroundTruthOptions truth_options;
-  truth_options.safety.max_slope_deg = scenario_.success.max_slope_deg;
-  truth_options.safety.footprint_radius = scenario_.onboard.footprint_radius;
   ground_truth_ = std::make_unique<worlds::GroundTruth>(
-      worlds::GroundTruth::FromModel(sim_->model(), world_.area, truth_options));
+      worlds::GroundTruth::FromModel(sim_->model(), world_.area, GraderTruthOptions(scenario_)));
+  monitor_ =
+      std::make_unique<LandingMonitor>(scenario_.success, scenario_.sim.vehicle, *ground_truth_);
   rig_ = std::make_unique<render::StereoRig>(sim_->model(), scenario_.sim.camera, scenario_.depth,
                                              scenario_.sim.seed);
   onboard_ = std::make_unique<onboard::Onboard>(scenario_.onboard, scenario_.sim.start.p_W);
   safety_grid_ = scoring::SafetyGridFromTruth(*ground_truth_);
-  seen_ = std::make_unique<scoring::SeenMask>(safety_grid_);
+  seen_ = std::make_unique<scoring::SeenMask>(safety_grid_,
+                                              scoring::HeightGridFromTruth(*ground_truth_));
   timing_.setup_s = Seconds(start);
 }
 
@@ -92,11 +98,11 @@ Episode::~Episode() = default;
 
 scoring::DetectionScore Episode::Detection() const {
   return scoring::ScoreDetection(onboard_->telemetry().sites, safety_grid_, *seen_,
-                                 scenario_.onboard.footprint_radius);
+                                 ground_truth_->options().safety.footprint_radius);
 }
 
 LandingScore Episode::Score() const {
-  return ScoreLanding(monitor_.observation(), *ground_truth_, scenario_.success);
+  return ScoreLanding(monitor_->observation(), *ground_truth_, scenario_.success);
 }
 
 void Episode::StrikeDebugFault() const {
@@ -115,11 +121,17 @@ void Episode::Watch() {
     stats_.trigger = telemetry.trigger;
     stats_.trigger_time = telemetry.t;
   }
-  std::optional<Eigen::Vector3d> site;
-  if (telemetry.chosen_site_id) site = telemetry.chosen_site_W;
+  // a chosen site, or after a return to launch the launch point itself (the true one: that is
+  // where the vehicle was told to come back to)
+  LandingTarget target;
+  if (telemetry.chosen_site_id) {
+    target = {TargetKind::kSite, telemetry.chosen_site_W};
+  } else if (ReturningToLaunch(telemetry)) {
+    target = {TargetKind::kLaunch, scenario_.sim.start.p_W};
+  }
   const bool motors_off = telemetry.setpoint.mode == msgs::AttitudeThrustSetpoint::Mode::kMotorsOff;
-  monitor_.Update(truth, sim_->contacts(), LandingBegun(telemetry), motors_off, site,
-                  sim_->status() == sim::SimStatus::kDiverged);
+  monitor_->Update(truth, sim_->contacts(), LandingBegun(telemetry), motors_off, target,
+                   {sim_->status() == sim::SimStatus::kDiverged, sim_->contacts_dropped()});
 }
 
 void Episode::Run(const std::function<void(const Progress&)>& progress, double progress_period) {
@@ -164,13 +176,15 @@ void Episode::Run(const std::function<void(const Progress&)>& progress, double p
       const int detector_calls = onboard_->telemetry().detector_calls;
       Timed(timing_, "onboard_stereo", [&] { onboard_->OnStereo(frame.frame); });
       if (onboard_->telemetry().detector_calls != detector_calls) {
-        // what the detector saw, by the true camera pose: recall counts only those cells
+        // what the camera's view covered at the detector's frame, by the true camera pose and
+        // the depth range on ground truth: recall counts those cells
         Timed(timing_, "watch", [&] {
           const sim::VehicleTruth& truth = sim_->truth();
           Eigen::Isometry3d T_W_B = Eigen::Isometry3d::Identity();
           T_W_B.linear() = truth.q_W_B.toRotationMatrix();
           T_W_B.translation() = truth.p_W;
-          seen_->Mark(frame.frame.depth, frame.frame.intrinsics, T_W_B * frame.frame.T_B_C);
+          seen_->Mark(frame.frame.intrinsics, T_W_B * frame.frame.T_B_C, scenario_.depth.d_min,
+                      scenario_.depth.d_max);
         });
       }
     }
@@ -202,9 +216,12 @@ void Episode::Run(const std::function<void(const Progress&)>& progress, double p
     }
 
     // when to stop: nothing left to watch, or nothing more can happen in time
-    const LandingObservation& o = monitor_.observation();
-    if (monitor_.done()) {
-      stats_.stop_reason = o.settled ? "settled" : o.crash_contact ? "crashed" : "diverged";
+    const LandingObservation& o = monitor_->observation();
+    if (monitor_->done()) {
+      stats_.stop_reason = o.settled         ? "settled"
+                           : o.crash_contact ? "crashed"
+                           : o.diverged      ? "diverged"
+                                             : "contacts_dropped";
       break;
     }
     if (onboard_->telemetry().state == MissionState::kFailed) {

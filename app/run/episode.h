@@ -88,9 +88,10 @@ class Episode {
   const worlds::GroundTruth& ground_truth() const { return *ground_truth_; }
   const sim::Simulator& simulator() const { return *sim_; }
   const onboard::Onboard& onboard() const { return *onboard_; }
-  const LandingObservation& observation() const { return monitor_.observation(); }
+  const LandingObservation& observation() const { return monitor_->observation(); }
   LandingScore Score() const;
-  // the final sites against the ground-truth safety map, over the cells the detector's frames saw
+  // the final sites against the ground-truth safety map, over the cells the camera's view covered
+  // at the detector's frames
   scoring::DetectionScore Detection() const;
   const EpisodeStats& stats() const { return stats_; }
   const EpisodeTiming& timing() const { return timing_; }
@@ -108,7 +109,7 @@ class Episode {
   std::unique_ptr<onboard::Onboard> onboard_;
   perception::SafetyGrid safety_grid_;
   std::unique_ptr<scoring::SeenMask> seen_;
-  LandingMonitor monitor_;
+  std::unique_ptr<LandingMonitor> monitor_;  // made once the ground truth exists
   EpisodeStats stats_;
   EpisodeTiming timing_;
   std::vector<TelemetryRow> rows_;

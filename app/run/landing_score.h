@@ -12,42 +12,59 @@ namespace lander::run {
 
 using scenario::SuccessCriteria;
 
-// why a run is not a success; the first that applies, in this order
+// why a run is not a success; the first that applies, in this order. the first two void the run:
+// it is an error, never a success or a failure of the landing system
 enum class FailureReason {
   kNone,
-  kCrash,       // body, an arm or a rotor touched the world during the flight
-  kDiverged,    // the physics met a non-finite state: the run is void
-  kNotOnFeet,   // a gear strut touched the world: the vehicle did not land on its feet
-  kNoSite,      // no landing site was ever chosen
-  kTimeout,     // the motors were not off after a landing touchdown within the time limit
-  kHardImpact,  // touched down faster than the limit
-  kTilt,        // tilted beyond the limit after it settled
-  kSlope,       // the terrain under the footprint is steeper than the limit
-  kOffTarget,   // touched down farther from the chosen site than the limit
+  kDiverged,         // the physics met a non-finite state
+  kContactsDropped,  // the contact buffer overflowed: the vehicle may have sunk into the ground
+  kCrash,            // body, an arm or a rotor touched the world during the flight
+  kNotOnFeet,        // a gear strut touched the world: the vehicle did not land on its feet
+  kNoSite,           // no landing target was ever chosen
+  kTimeout,          // the motors were not off after a landing touchdown within the time limit
+  kHardImpact,       // a foot met the ground faster than the limit
+  kBounce,           // the feet lifted off higher than the limit after the first touchdown
+  kTilt,             // tilted beyond the limit after it settled
+  kSlope,            // the ground truth plane under the footprint is steeper than the limit
+  kProtrusion,       // something stands higher above that plane than the limit
+  kRough,            // the ground truth strays from that plane (a gap, a drop) more than the limit
+  kOffTarget,        // touched down farther from the landing target than the limit
 };
 const char* ToString(FailureReason reason);
+// the run is void: an error of the simulation, not an outcome of the landing
+bool IsError(FailureReason reason);
+
+// where the vehicle was landing: a site it chose, or the launch point after a return to launch
+enum class TargetKind { kNone, kSite, kLaunch };
 
 // what the run saw of the flight and the landing, all from ground truth (sim::ContactReport,
-// sim::VehicleTruth) and the vehicle's telemetry (which site it chose)
+// sim::VehicleTruth, worlds::GroundTruth) and the vehicle's telemetry (which target it flew to)
 struct LandingObservation {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-  bool crash_contact = false;  // body, an arm or a rotor touched the world
-  double crash_time = kNaN;    // s, of the first such contact
-  std::string crash_part;      // the vehicle geom of that contact
-  bool leg_contact = false;    // a gear strut touched the world
-  bool diverged = false;       // the simulator reset a non-finite state
+  bool crash_contact = false;     // body, an arm or a rotor touched the world
+  double crash_time = kNaN;       // s, of the first such contact
+  std::string crash_part;         // the vehicle geom of that contact
+  bool leg_contact = false;       // a gear strut touched the world
+  bool diverged = false;          // the simulator reset a non-finite state
+  bool contacts_dropped = false;  // the simulator's contact buffer overflowed at some step
 
-  // the site the mission chose last, in W (m); empty when none was chosen
-  std::optional<Eigen::Vector3d> chosen_site_W;
+  // the landing target when the feet met the ground (or last, when they never did), in W (m):
+  // a site's estimated position, or the true launch point after a return to launch
+  TargetKind target = TargetKind::kNone;
+  Eigen::Vector3d target_W = Eigen::Vector3d::Constant(kNaN);
 
   // the landing touchdown: the first foot contact after the landing began (a hop at takeoff
   // is a touchdown too, so earlier ones do not count)
   bool touched_down = false;
   double touchdown_time = kNaN;                                     // s
   Eigen::Vector3d touchdown_p_W = Eigen::Vector3d::Constant(kNaN);  // m, centre of the feet
-  double impact_speed = kNaN;        // m/s, vertical speed |v_z| at that contact
+  // m/s, the largest vertical speed |v_z| at which any foot met the ground after the landing began
+  double impact_speed = kNaN;
   int touchdowns_after_landing = 0;  // more than one: it bounced or took off again
+  // m, the highest the lowest foot rose above ground truth while no foot touched, after the first
+  // touchdown; 0 when it never lifted off
+  double max_bounce = 0.0;
 
   // s, first motors-off setpoint after the landing touchdown (the time limit applies to it)
   double motors_off_time = kNaN;
@@ -63,23 +80,29 @@ struct LandingScore {
   static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
   bool success = false;
+  bool error = false;  // the run is void (IsError(reason))
   FailureReason reason = FailureReason::kTimeout;
   std::string detail;  // one line: the measured figure against its limit
 
-  double slope_deg = kNaN;          // deg, plane fit to the gt surface under the resting footprint
+  // ground truth under the vehicle's footprint at the resting point (at the touchdown point when
+  // the vehicle never settled), from the maps worlds::GroundTruth computed with that footprint
+  double slope_deg = kNaN;          // deg, of the fitted plane
+  double roughness_m = kNaN;        // m, largest |residual| from it
+  double protrusion_m = kNaN;       // m, largest residual above it
   double tilt_deg = kNaN;           // deg, of z_B from z_W after settling
   double impact_speed_mps = kNaN;   // m/s
-  double touchdown_error_m = kNaN;  // m, horizontal, touchdown to the chosen site
-  bool site_gt_safe = false;        // the chosen site is safe by the ground-truth safety map
+  double max_bounce_m = kNaN;       // m, after the first touchdown
+  double touchdown_error_m = kNaN;  // m, horizontal, touchdown to the landing target
+  bool site_gt_safe = false;        // a chosen site is safe by the ground-truth safety map
   bool touchdown_gt_safe = false;   // the touchdown point is
 };
 
 // angle (deg) between the body's z axis and the world's
 double TiltDeg(const Eigen::Quaterniond& q_W_B);
 
-// scores one landing: a success when every criterion holds (issue 7). the slope is the ground
-// truth's plane fit over its footprint radius at the resting point (at the touchdown point when
-// the vehicle never settled). pure: same inputs, same score
+// scores one landing: a success when every criterion holds. the terrain is judged on `truth`,
+// whose safety maps must have been computed with the vehicle's footprint and these criteria's
+// thresholds (GraderTruthOptions). pure: same inputs, same score
 LandingScore ScoreLanding(const LandingObservation& observation, const worlds::GroundTruth& truth,
                           const SuccessCriteria& criteria);
 

@@ -28,27 +28,46 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
   Json result;
   result["scenario"] = s.name;
   result["seed"] = s.seed;
+  // ok: the run is valid and scored; error: the physics broke (diverged, contacts dropped) and
+  // the run says nothing of the landing system
+  result["status"] = score.error ? "error" : "ok";
   result["success"] = score.success;
   result["failure_reason"] = ToString(score.reason);
   result["detail"] = score.detail;
 
+  const bool to_site = o.target == TargetKind::kSite;
   Json landing;
+  landing["target"] = o.target == TargetKind::kSite     ? "site"
+                      : o.target == TargetKind::kLaunch ? "launch"
+                                                        : "none";
+  landing["target_W"] = Vector(o.target_W);
   landing["slope_deg"] = Number(score.slope_deg);
+  landing["roughness_m"] = Number(score.roughness_m);
+  landing["protrusion_m"] = Number(score.protrusion_m);
   landing["tilt_deg"] = Number(score.tilt_deg);
   landing["impact_speed_mps"] = Number(score.impact_speed_mps);
+  landing["max_bounce_m"] = Number(score.max_bounce_m);
   landing["touchdown_error_m"] = Number(score.touchdown_error_m);
-  landing["site_gt_safe"] = score.site_gt_safe;
+  landing["site_gt_safe"] = to_site ? Json(score.site_gt_safe) : Json();
   landing["touchdown_gt_safe"] = score.touchdown_gt_safe;
   landing["touched_down"] = o.touched_down;
   landing["touchdown_time_s"] = Number(o.touchdown_time);
   landing["touchdown_W"] = Vector(o.touchdown_p_W);
   landing["rest_W"] = Vector(o.settled_p_W);
-  landing["chosen_site_id"] = telemetry.chosen_site_id ? Json(*telemetry.chosen_site_id) : Json();
-  landing["chosen_site_W"] = o.chosen_site_W ? Vector(*o.chosen_site_W) : Json();
+  // null after a return to launch: the abandoned site is not what the landing is scored against
+  landing["chosen_site_id"] =
+      to_site && telemetry.chosen_site_id ? Json(*telemetry.chosen_site_id) : Json();
+  landing["chosen_site_W"] = to_site ? Vector(o.target_W) : Json();
   landing["touchdowns"] = o.touchdowns_after_landing;
   landing["motors_off_time_s"] = Number(o.motors_off_time);
   landing["crash_part"] = o.crash_contact ? Json(o.crash_part) : Json();
   result["landing"] = landing;
+
+  const worlds::SafetyOptions& safety = episode.ground_truth().options().safety;
+  result["scoring"] = {{"footprint_radius_m", safety.footprint_radius},
+                       {"max_slope_deg", safety.max_slope_deg},
+                       {"max_roughness_m", safety.max_roughness},
+                       {"max_protrusion_m", safety.max_protrusion}};
 
   Json mission;
   mission["trigger"] = mission::ToString(stats.trigger);
@@ -73,8 +92,8 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
 
   const perception::SiteEvaluation& e = detection.evaluation;
   const bool scored = detection.status == scoring::ScoringStatus::kOk;
-  result["detection"] = {{"precision", scored ? Json(detection.precision) : Json()},
-                         {"recall", scored ? Json(detection.recall) : Json()},
+  result["detection"] = {{"precision", scored ? Number(detection.precision) : Json()},
+                         {"recall", scored ? Number(detection.recall) : Json()},
                          {"message", detection.message},
                          {"sites", e.sites},
                          {"safe_sites", e.safe_sites},
@@ -91,6 +110,12 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
                    {"map_insertions", telemetry.map_insertions},
                    {"depth_mode", render::DepthModeName(s.depth.depth_mode)},
                    {"gt_safe_fraction", episode.ground_truth().SafeFraction()}};
+  const sim::Simulator& sim = episode.simulator();
+  result["physics"] = {{"peak_contacts", sim.peak_contacts()},
+                       {"contact_capacity", sim.contact_capacity()},
+                       {"peak_constraints", sim.peak_constraints()},
+                       {"constraint_capacity", sim.constraint_capacity()},
+                       {"contacts_dropped", sim.contacts_dropped()}};
 
   const EpisodeTiming& timing = episode.timing();
   Json stages = Json::object();

@@ -29,11 +29,20 @@ std::string SuccessCriteria::Validate() const {
   if (!IsPositive(max_slope_deg) || max_slope_deg >= 90.0) {
     return FieldError("max_slope_deg", max_slope_deg, "must be in (0, 90) deg");
   }
+  if (!IsPositive(max_roughness_m)) {
+    return FieldError("max_roughness_m", max_roughness_m, "must be > 0");
+  }
+  if (!IsPositive(max_protrusion_m)) {
+    return FieldError("max_protrusion_m", max_protrusion_m, "must be > 0");
+  }
   if (!IsPositive(max_tilt_deg) || max_tilt_deg >= 90.0) {
     return FieldError("max_tilt_deg", max_tilt_deg, "must be in (0, 90) deg");
   }
   if (!IsPositive(max_impact_speed_mps)) {
     return FieldError("max_impact_speed_mps", max_impact_speed_mps, "must be > 0");
+  }
+  if (!IsNonNegative(max_bounce_height_m)) {
+    return FieldError("max_bounce_height_m", max_bounce_height_m, "must be >= 0");
   }
   if (!IsPositive(max_touchdown_error_m)) {
     return FieldError("max_touchdown_error_m", max_touchdown_error_m, "must be > 0");

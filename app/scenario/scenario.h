@@ -63,12 +63,16 @@ struct PlannedTrigger {
   Eigen::Vector3d point_W{0, 0, 0};  // ... or (no id) at the detected site nearest this point, m
 };
 
-// when a run counts as a success (issue #7, "Scoring")
+// when a run counts as a success (issues #7, #14). the terrain thresholds are judged on ground
+// truth under the vehicle's own footprint (sim::VehicleOptions::FootprintRadius), at rest
 struct SuccessCriteria {
   double max_slope_deg = 15.0;         // deg, ground-truth plane fit under the footprint
+  double max_roughness_m = 0.05;       // m, largest |residual| of the surface from that plane
+  double max_protrusion_m = 0.05;      // m, largest height of anything above that plane
   double max_tilt_deg = 10.0;          // deg, vehicle tilt after the motors stop and settling
-  double max_impact_speed_mps = 1.0;   // m/s, vertical speed at the first foot contact
-  double max_touchdown_error_m = 1.0;  // m, horizontal distance from the chosen site
+  double max_impact_speed_mps = 1.0;   // m/s, vertical speed at any foot contact of the landing
+  double max_bounce_height_m = 0.05;   // m, lift-off of the feet after the first touchdown
+  double max_touchdown_error_m = 1.0;  // m, horizontal distance from the landing target
   double time_limit_s = 300.0;         // s, sim time from start to motors off
   double settle_time_s = 2.0;          // s, after motors off before tilt is measured
 

@@ -167,8 +167,8 @@ void DeclareWorld(Schema& s) {
   Add(s, "world.slab_thickness", F(scenario.world.spec.slab_thickness), "m", "> 0", "");
   Add(s, "world.slab_tilt_min_deg", F(scenario.world.spec.slab_tilt_min_deg), "deg", ">= 0",
       "slab tilt range: flat slabs are the real landing sites");
-  Add(s, "world.slab_tilt_max_deg", F(scenario.world.spec.slab_tilt_max_deg), "deg", ">= slab_tilt_min_deg",
-      "");
+  Add(s, "world.slab_tilt_max_deg", F(scenario.world.spec.slab_tilt_max_deg), "deg",
+      ">= slab_tilt_min_deg", "");
   Add(s, "world.flat_slab_fraction", F(scenario.world.spec.flat_slab_fraction), "", "0..1",
       "share of top slabs that lie flat");
   Add(s, "world.wall_height_max", F(scenario.world.spec.wall_height_max), "m", ">= 0",
@@ -233,11 +233,14 @@ void DeclareVehicle(Schema& s) {
   Add(s, "vehicle.foot_friction", F(scenario.sim.vehicle.foot_friction), "", "> 0",
       "sliding friction coefficient of the feet");
 
-  s.AddSection("simulation", "the simulator's rates");
+  s.AddSection("simulation", "the simulator's rates and buffers");
   Add(s, "simulation.physics_rate", F(scenario.sim.physics_rate), "Hz", "> 0, >= sensor rates",
       "MuJoCo steps per second");
   Add(s, "simulation.setpoint_rate", F(scenario.sim.setpoint_rate), "Hz", "(0, 100]",
       "how often the on-board stack is asked for a setpoint");
+  Add(s, "simulation.max_contacts", F(scenario.sim.max_contacts), "", ">= 1",
+      "contacts the physics holds per step; an overflow drops contacts and makes the run an error "
+      "(`contacts_dropped`)");
 
   s.AddSection("flight_controller", "the vehicle's own attitude/rate controller");
   Add(s, "flight_controller.attitude_gain", F(scenario.sim.flight_controller.attitude_gain), "1/s",
@@ -257,7 +260,8 @@ void DeclareVehicle(Schema& s) {
       "optical centres below the body origin");
   Add(s, "camera.width", F(scenario.sim.camera.width), "px", "16..4096", "");
   Add(s, "camera.height", F(scenario.sim.camera.height), "px", "16..4096", "");
-  Add(s, "camera.fovy_deg", F(scenario.sim.camera.fovy_deg), "deg", "(0, 170)", "vertical field of view");
+  Add(s, "camera.fovy_deg", F(scenario.sim.camera.fovy_deg), "deg", "(0, 170)",
+      "vertical field of view");
   Add(s, "camera.rate", F(scenario.sim.camera.rate), "Hz", "> 0", "stereo frames per second");
   Add(s, "camera.znear", F(scenario.sim.camera.znear), "m", "> 0", "depth buffer near clip");
   Add(s, "camera.zfar", F(scenario.sim.camera.zfar), "m", "> znear", "depth buffer far clip");
@@ -396,12 +400,13 @@ void DeclareDetector(Schema& s) {
   Add(s, "detector.min_height", F(scenario.onboard.rates.min_detection_height), "m", ">= 0",
       "above launch; lower frames are not detected");
   Add(s, "detector.footprint_radius", F(scenario.onboard.footprint_radius), "m", "> 0",
-      "the vehicle's radius for the detector");
+      "the detector's own idea of the vehicle's radius (the grader uses the airframe's, never "
+      "this)");
   const std::string p = "detector.paper.";
   Add(s, p + "min_depth", F(scenario.onboard.perception.paper.min_depth), "m", "> 0", "");
   Add(s, p + "max_depth", F(scenario.onboard.perception.paper.max_depth), "m", "> min_depth", "");
   Add(s, p + "weight_depth_accuracy", F(scenario.onboard.perception.paper.weight_depth_accuracy),
-      "", "0..1, weights sum to 1", "c1 (eq. 6)");
+      "", "0..1, weights sum to 1", "c1 (eq. 7)");
   Add(s, p + "weight_flatness", F(scenario.onboard.perception.paper.weight_flatness), "", "0..1",
       "c2");
   Add(s, p + "weight_steepness", F(scenario.onboard.perception.paper.weight_steepness), "", "0..1",
@@ -567,13 +572,21 @@ void DeclareMission(Schema& s) {
 void DeclareScoring(Schema& s) {
   s.AddSection("success", "when a run counts as a success (all must hold)");
   Add(s, "success.max_slope_deg", F(scenario.success.max_slope_deg), "deg", "(0, 90)",
-      "terrain slope under the footprint (plane fit to ground truth)");
+      "at rest: slope of the plane fitted to ground truth under the vehicle's footprint (rotor "
+      "tips)");
+  Add(s, "success.max_roughness", F(scenario.success.max_roughness_m), "m", "> 0",
+      "at rest: largest distance of the ground-truth surface from that plane, under the footprint");
+  Add(s, "success.max_protrusion", F(scenario.success.max_protrusion_m), "m", "> 0",
+      "at rest: tallest thing above that plane under the footprint");
   Add(s, "success.max_tilt_deg", F(scenario.success.max_tilt_deg), "deg", "(0, 90)",
       "vehicle tilt after motors off and settling");
   Add(s, "success.max_impact_speed", F(scenario.success.max_impact_speed_mps), "m/s", "> 0",
-      "vertical speed at first foot contact");
+      "vertical speed at any foot contact after the landing began");
+  Add(s, "success.max_bounce_height", F(scenario.success.max_bounce_height_m), "m", ">= 0",
+      "lift-off of the feet above ground truth after the first touchdown");
   Add(s, "success.max_touchdown_error", F(scenario.success.max_touchdown_error_m), "m", "> 0",
-      "horizontal distance of touchdown from the chosen site");
+      "horizontal distance of touchdown from the landing target (the chosen site, or the launch "
+      "point after a return to launch)");
   Add(s, "success.time_limit", F(scenario.success.time_limit_s), "s", "> 0",
       "sim time from start to motors off");
   Add(s, "success.settle_time", F(scenario.success.settle_time_s), "s", ">= 0",

@@ -16,7 +16,8 @@ struct DetectionScore {
   std::string message;  // the offending input when not ok
 
   // perception::EvaluateSites on the truth restricted to the seen cells: precision = safe_sites /
-  // sites, recall = regions_with_site / safe_regions (1 when there is nothing to count)
+  // sites, recall = regions_with_site / safe_regions (NaN when there is nothing to count: no
+  // sites say nothing of precision, no safe region covered says nothing of recall)
   perception::SiteEvaluation evaluation;
   double precision = 0.0;  // = evaluation.precision
   double recall = 0.0;     // = evaluation.recall
@@ -30,7 +31,8 @@ struct DetectionScore {
 };
 
 // scores `sites` against `truth` (its own seen mask is replaced by `seen`, which must be on the
-// same grid); footprint_radius in m (> 0). bad input gives kInvalidInput and a message
+// same grid); footprint_radius in m (> 0), the vehicle's (never a detector option, so the score
+// cannot be eased from the autonomy). bad input gives kInvalidInput and a message
 DetectionScore ScoreDetection(const std::vector<perception::LandingSite>& sites,
                               const perception::SafetyGrid& truth, const SeenMask& seen,
                               double footprint_radius);

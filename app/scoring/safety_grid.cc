@@ -15,4 +15,10 @@ perception::SafetyGrid SafetyGridFromTruth(const worlds::GroundTruth& truth) {
   return grid;
 }
 
+cv::Mat HeightGridFromTruth(const worlds::GroundTruth& truth) {
+  cv::Mat height;
+  cv::flip(truth.height(), height, 0);
+  return height;
+}
+
 }  // namespace lander::scoring

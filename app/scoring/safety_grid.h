@@ -10,4 +10,8 @@ namespace lander::scoring {
 // y: the rows are flipped here, once. `seen` is left empty (all seen)
 perception::SafetyGrid SafetyGridFromTruth(const worlds::GroundTruth& truth);
 
+// the ground-truth surface height on that same grid (CV_32F m, rows flipped alike; NaN where
+// there is no surface): what SeenMask projects into the camera
+cv::Mat HeightGridFromTruth(const worlds::GroundTruth& truth);
+
 }  // namespace lander::scoring

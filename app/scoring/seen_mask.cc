@@ -2,73 +2,84 @@
 
 #include <algorithm>
 #include <cmath>
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
+#include <stdexcept>
 
 namespace lander::scoring {
 namespace {
 
-std::string CheckFrame(const cv::Mat& depth, const msgs::CameraIntrinsics& k,
-                       const Eigen::Isometry3d& T_W_C) {
-  if (depth.empty() || depth.type() != CV_32FC1) return "depth: must be a non-empty CV_32FC1 image";
-  if ((k.width != 0 || k.height != 0) && (k.width != depth.cols || k.height != depth.rows))
-    return "intrinsics: " + std::to_string(k.width) + "x" + std::to_string(k.height) +
-           " does not match the depth image's " + std::to_string(depth.cols) + "x" +
-           std::to_string(depth.rows);
+std::string CheckView(const msgs::CameraIntrinsics& k, const Eigen::Isometry3d& T_W_C, double d_min,
+                      double d_max) {
+  if (k.width < 1 || k.height < 1) return "intrinsics: width and height must be >= 1";
   if (!(std::isfinite(k.fx) && k.fx > 0 && std::isfinite(k.fy) && k.fy > 0))
     return "intrinsics: fx and fy must be finite and > 0";
   if (!std::isfinite(k.cx) || !std::isfinite(k.cy)) return "intrinsics: cx and cy must be finite";
   if (!T_W_C.matrix().allFinite()) return "T_W_C: must be finite";
+  if (!(std::isfinite(d_min) && d_min >= 0.0 && std::isfinite(d_max) && d_max > d_min))
+    return "depth range: must satisfy 0 <= d_min < d_max, finite";
   return "";
 }
 
 }  // namespace
 
-SeenMask::SeenMask(const perception::SafetyGrid& grid)
+SeenMask::SeenMask(const perception::SafetyGrid& grid, cv::Mat height)
     : origin_W_(grid.origin_W),
       resolution_(grid.resolution),
-      mask_(cv::Mat::zeros(grid.safe.size(), CV_8U)) {}
+      height_(std::move(height)),
+      mask_(cv::Mat::zeros(grid.safe.size(), CV_8U)) {
+  if (height_.type() != CV_32FC1 || height_.size() != grid.safe.size())
+    throw std::invalid_argument("SeenMask: height must be CV_32FC1 on the grid's size");
+}
 
-MarkResult SeenMask::Mark(const cv::Mat& depth, const msgs::CameraIntrinsics& intrinsics,
-                          const Eigen::Isometry3d& T_W_C) {
+MarkResult SeenMask::Mark(const msgs::CameraIntrinsics& k, const Eigen::Isometry3d& T_W_C,
+                          double d_min, double d_max) {
   MarkResult result;
-  if (std::string error = CheckFrame(depth, intrinsics, T_W_C); !error.empty()) {
+  if (std::string error = CheckView(k, T_W_C, d_min, d_max); !error.empty()) {
     result.status = ScoringStatus::kInvalidInput;
     result.message = error;
     return result;
   }
-  frame_.create(mask_.size(), CV_8U);
-  frame_.setTo(0);
-  const Eigen::Matrix3d R = T_W_C.linear();
-  const Eigen::Vector3d t = T_W_C.translation();
-  const double inv_fx = 1.0 / intrinsics.fx, inv_fy = 1.0 / intrinsics.fy;
-  float z_max = 0.0f;
-  for (int v = 0; v < depth.rows; ++v) {
-    const float* row = depth.ptr<float>(v);
-    const double y_C = (v - intrinsics.cy) * inv_fy;
-    for (int u = 0; u < depth.cols; ++u) {
-      const float z = row[u];
-      if (!(z > 0.0f && std::isfinite(z))) continue;
-      const Eigen::Vector3d p_W =
-          R * Eigen::Vector3d((u - intrinsics.cx) * inv_fx * z, y_C * z, z) + t;
-      const double c = std::floor((p_W.x() - origin_W_.x()) / resolution_);
-      const double r = std::floor((p_W.y() - origin_W_.y()) / resolution_);
-      if (!(c >= 0 && r >= 0 && c < mask_.cols && r < mask_.rows)) continue;
-      frame_.at<uint8_t>(static_cast<int>(r), static_cast<int>(c)) = 255;
-      ++result.points;
-      z_max = std::max(z_max, z);
+  // the view is the frustum between d_min and d_max: convex, so its shadow on the ground lies in
+  // the bounding box of its eight corners
+  const double u0 = -0.5, u1 = k.width - 0.5, v0 = -0.5, v1 = k.height - 0.5;
+  Eigen::AlignedBox2d box;
+  for (double z : {d_min, d_max}) {
+    for (double u : {u0, u1}) {
+      for (double v : {v0, v1}) {
+        const Eigen::Vector3d p_C((u - k.cx) / k.fx * z, (v - k.cy) / k.fy * z, z);
+        box.extend((T_W_C * p_C).head<2>());
+      }
     }
   }
-  // pixel spacing on a surface facing the camera at the farthest depth seen
-  const double spacing = z_max / std::min(intrinsics.fx, intrinsics.fy);
-  if (spacing > resolution_) {
-    const int half = static_cast<int>(std::ceil(spacing / resolution_));
-    const cv::Mat kernel =
-        cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * half + 1, 2 * half + 1));
-    // the default border neither grows nor shrinks the marks at the grid's edge
-    cv::morphologyEx(frame_, frame_, cv::MORPH_CLOSE, kernel);
+  const int c0 =
+      std::max(0, static_cast<int>(std::floor((box.min().x() - origin_W_.x()) / resolution_)));
+  const int r0 =
+      std::max(0, static_cast<int>(std::floor((box.min().y() - origin_W_.y()) / resolution_)));
+  const int c1 = std::min(
+      mask_.cols - 1, static_cast<int>(std::floor((box.max().x() - origin_W_.x()) / resolution_)));
+  const int r1 = std::min(
+      mask_.rows - 1, static_cast<int>(std::floor((box.max().y() - origin_W_.y()) / resolution_)));
+
+  const Eigen::Isometry3d T_C_W = T_W_C.inverse();
+  for (int r = r0; r <= r1; ++r) {
+    const float* height = height_.ptr<float>(r);
+    uint8_t* seen = mask_.ptr<uint8_t>(r);
+    const double y = origin_W_.y() + (r + 0.5) * resolution_;
+    for (int c = c0; c <= c1; ++c) {
+      if (!std::isfinite(height[c])) continue;
+      const double x = origin_W_.x() + (c + 0.5) * resolution_;
+      const Eigen::Vector3d p_C = T_C_W * Eigen::Vector3d(x, y, height[c]);
+      if (!(p_C.z() >= d_min && p_C.z() <= d_max)) continue;
+      const double u = k.fx * p_C.x() / p_C.z() + k.cx;
+      const double v = k.fy * p_C.y() / p_C.z() + k.cy;
+      if (!(u >= u0 && u < u1 && v >= v0 && v < v1)) continue;
+      ++result.cells_in_view;
+      if (!seen[c]) {
+        seen[c] = 255;
+        ++result.new_cells;
+      }
+    }
   }
-  result.new_cells = cv::countNonZero(frame_ & ~mask_);
-  mask_ |= frame_;
   return result;
 }
 

@@ -12,25 +12,27 @@ namespace lander::scoring {
 
 struct MarkResult {
   ScoringStatus status = ScoringStatus::kOk;
-  std::string message;  // why the frame was not used, naming the input
-  int points = 0;       // valid depth pixels that fell on the grid
-  int new_cells = 0;    // cells this frame marked for the first time
+  std::string message;    // why the view was not used, naming the input
+  int cells_in_view = 0;  // cells of the grid the view covers
+  int new_cells = 0;      // cells this view marked for the first time
 };
 
-// the cells of a SafetyGrid the camera has seen, accumulated over frames: a cell is seen when the
-// world point of a valid depth pixel falls in it (x, y only: a point on a roof marks the cell
-// under the roof). when the pixels are sparser on the ground than the cells (high up, or a coarse
-// grid), each frame's marks are closed over that spacing so a surface seen whole leaves no holes
+// the cells of a SafetyGrid the camera's view has covered, accumulated over views. a cell is
+// covered when its ground-truth surface point lies inside the image and between d_min and d_max
+// along the optical axis of the true camera pose: what the camera could see, whatever the depth
+// a detector made of it. recall is counted over these cells, so a detector whose depth sees less
+// scores lower instead of being asked about less. occlusion is not modelled: ground behind a
+// wall counts as covered, which can only make recall harder
 class SeenMask {
  public:
-  // an empty mask on the geometry (origin, resolution, size) of `grid`
-  explicit SeenMask(const perception::SafetyGrid& grid);
+  // an empty mask on the geometry (origin, resolution, size) of `grid`, over the ground-truth
+  // surface `height` (CV_32F m on the same grid, rows along +y_W; NaN where there is none)
+  SeenMask(const perception::SafetyGrid& grid, cv::Mat height);
 
-  // marks what one frame saw: planar depth along z_C (m, CV_32FC1, NaN invalid), its intrinsics
-  // (width/height 0 means the image's size) and the camera pose at capture, p_W = T_W_C * p_C.
-  // bad input marks nothing and says why
-  MarkResult Mark(const cv::Mat& depth, const msgs::CameraIntrinsics& intrinsics,
-                  const Eigen::Isometry3d& T_W_C);
+  // marks what one view covers: the camera's intrinsics, its true pose (p_W = T_W_C * p_C) and
+  // its depth range in m. bad input marks nothing and says why
+  MarkResult Mark(const msgs::CameraIntrinsics& intrinsics, const Eigen::Isometry3d& T_W_C,
+                  double d_min, double d_max);
 
   const cv::Mat& mask() const { return mask_; }  // CV_8U, 255 seen, rows along +y_W
   int SeenCells() const;
@@ -39,8 +41,8 @@ class SeenMask {
  private:
   Eigen::Vector2d origin_W_;
   double resolution_;
+  cv::Mat height_;
   cv::Mat mask_;
-  cv::Mat frame_;  // this frame's marks
 };
 
 }  // namespace lander::scoring

@@ -1,6 +1,7 @@
 #include "autonomy/perception/evaluation.h"
 
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <set>
 #include <stdexcept>
@@ -64,8 +65,9 @@ SiteEvaluation EvaluateSites(const std::vector<LandingSite>& sites, const Safety
     if (const int label = labels.at<int>(row, col); counts[label]) hit.insert(label);
   }
   eval.regions_with_site = static_cast<int>(hit.size());
-  eval.precision = eval.sites > 0 ? static_cast<double>(eval.safe_sites) / eval.sites : 1.0;
-  eval.recall = regions > 0 ? static_cast<double>(eval.regions_with_site) / regions : 1.0;
+  constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+  eval.precision = eval.sites > 0 ? static_cast<double>(eval.safe_sites) / eval.sites : kNone;
+  eval.recall = regions > 0 ? static_cast<double>(eval.regions_with_site) / regions : kNone;
   return eval;
 }
 

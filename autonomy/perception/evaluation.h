@@ -30,8 +30,8 @@ struct SiteEvaluation {
   int safe_sites = 0;         // whose whole footprint is safe in ground truth
   int safe_regions = 0;       // seen safe regions at least one footprint across
   int regions_with_site = 0;  // of those, the ones holding a site
-  double precision = 0.0;     // safe_sites / sites (1 when there are no sites)
-  double recall = 0.0;        // regions_with_site / safe_regions (1 when there are none)
+  double precision = 0.0;     // safe_sites / sites; NaN without sites (nothing was claimed)
+  double recall = 0.0;        // regions_with_site / safe_regions; NaN without safe regions
 };
 
 // precision = fraction of final sites whose footprint (a disc of footprint_radius) is safe;

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -52,8 +53,9 @@ TEST(Evaluation, RegionsNarrowerThanTheFootprintDoNotCount) {
   g.safe(cv::Rect(0, 0, 100, 5)).setTo(255);  // a 0.5 m strip: narrower than a 1 m footprint
   const SiteEvaluation e = EvaluateSites({}, g, 0.5);
   EXPECT_EQ(e.safe_regions, 0);
-  EXPECT_DOUBLE_EQ(e.recall, 1.0);
-  EXPECT_DOUBLE_EQ(e.precision, 1.0);
+  // nothing to find and nothing claimed: neither figure is defined, and neither may read as 1
+  EXPECT_TRUE(std::isnan(e.recall));
+  EXPECT_TRUE(std::isnan(e.precision));
   g.resolution = -1;
   EXPECT_THROW(EvaluateSites({}, g, 0.5), std::invalid_argument);
 }

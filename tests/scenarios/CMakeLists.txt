@@ -1,8 +1,10 @@
 # scoring on analytic ground truth, and whole scenarios flown headless by `lander run`
 lander_add_test(run_test LABEL scenario
   SOURCES
+    grader_world_test.cc
     landing_score_test.cc
   DEPS lander::run)
+target_compile_definitions(run_test PRIVATE LANDER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
 
 # one ctest entry per scenario (each flies minutes of sim time; run them alone: ctest -L scenario)
 add_executable(scenario_flight_test scenario_flight_test.cc)

@@ -32,7 +32,8 @@ worlds::GroundTruth Plane(double slope_deg) {
 // a clean landing at (1, 2) on the site (1, 2)
 LandingObservation GoodLanding() {
   LandingObservation o;
-  o.chosen_site_W = Eigen::Vector3d(1, 2, 0);
+  o.target = TargetKind::kSite;
+  o.target_W = Eigen::Vector3d(1, 2, 0);
   o.touched_down = true;
   o.touchdown_time = 50.0;
   o.touchdown_p_W = Eigen::Vector3d(1, 2, 0);
@@ -130,7 +131,7 @@ TEST(LandingScore, EachCriterionFailsWithItsReason) {
   EXPECT_EQ(ScoreLanding(strut, flat, criteria).reason, FailureReason::kNotOnFeet);
 
   LandingObservation no_site = GoodLanding();
-  no_site.chosen_site_W.reset();
+  no_site.target = TargetKind::kNone;
   EXPECT_EQ(ScoreLanding(no_site, flat, criteria).reason, FailureReason::kNoSite);
 
   LandingObservation late = GoodLanding();
@@ -154,7 +155,7 @@ TEST(LandingScore, EachCriterionFailsWithItsReason) {
 
   // off the mapped surface the slope is unknown, which fails like a steep one
   LandingObservation outside = GoodLanding();
-  outside.chosen_site_W = outside.touchdown_p_W = outside.settled_p_W = Eigen::Vector3d(50, 0, 0);
+  outside.target_W = outside.touchdown_p_W = outside.settled_p_W = Eigen::Vector3d(50, 0, 0);
   EXPECT_EQ(ScoreLanding(outside, flat, criteria).reason, FailureReason::kSlope);
 }
 
@@ -168,7 +169,50 @@ TEST(LandingScore, ReasonNamesAreStable) {
   EXPECT_STREQ(ToString(FailureReason::kOffTarget), "off_target");
   EXPECT_STREQ(ToString(FailureReason::kNoSite), "no_site");
   EXPECT_STREQ(ToString(FailureReason::kTimeout), "timeout");
+  EXPECT_STREQ(ToString(FailureReason::kBounce), "bounce");
+  EXPECT_STREQ(ToString(FailureReason::kRough), "rough");
+  EXPECT_STREQ(ToString(FailureReason::kProtrusion), "protrusion");
+  EXPECT_STREQ(ToString(FailureReason::kContactsDropped), "contacts_dropped");
+  EXPECT_STREQ(ToString(FailureReason::kDiverged), "diverged");
 }
+
+TEST(LandingScore, BrokenPhysicsIsAnErrorWhateverElseHappened) {
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingObservation dropped = GoodLanding();
+  dropped.contacts_dropped = true;
+  const LandingScore d = ScoreLanding(dropped, flat, SuccessCriteria{});
+  EXPECT_EQ(d.reason, FailureReason::kContactsDropped);
+  EXPECT_TRUE(d.error);
+  EXPECT_FALSE(d.success);
+  // divergence is named even when the buffer also filled
+  LandingObservation both = dropped;
+  both.diverged = true;
+  EXPECT_EQ(ScoreLanding(both, flat, SuccessCriteria{}).reason, FailureReason::kDiverged);
+  EXPECT_TRUE(ScoreLanding(both, flat, SuccessCriteria{}).error);
+  // a crash on broken physics is no evidence about the landing system either
+  LandingObservation crashed = dropped;
+  crashed.crash_contact = true;
+  EXPECT_EQ(ScoreLanding(crashed, flat, SuccessCriteria{}).reason, FailureReason::kContactsDropped);
+}
+
+TEST(LandingScore, AReturnToLaunchIsScoredAgainstTheLaunchPoint) {
+  LandingObservation home = GoodLanding();
+  home.target = TargetKind::kLaunch;
+  home.target_W = Eigen::Vector3d(0, 0, 0);
+  home.touchdown_p_W = home.settled_p_W = Eigen::Vector3d(0.3, 0.4, 0);
+  const LandingScore s = ScoreLanding(home, Plane(0.0), SuccessCriteria{});
+  EXPECT_TRUE(s.success) << s.detail;
+  EXPECT_NEAR(s.touchdown_error_m, 0.5, 1e-12);
+  home.touchdown_p_W = Eigen::Vector3d(1.2, 0.9, 0);  // 1.5 m from the launch point
+  const LandingScore far = ScoreLanding(home, Plane(0.0), SuccessCriteria{});
+  EXPECT_EQ(far.reason, FailureReason::kOffTarget);
+  EXPECT_NE(far.detail.find("launch point"), std::string::npos) << far.detail;
+}
+
+const LandingTarget kNoTarget;
+constexpr PhysicsHealth kHealthy;
+
+LandingTarget SiteAt(const Eigen::Vector3d& p_W) { return {TargetKind::kSite, p_W}; }
 
 sim::VehicleTruth State(double t, const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W) {
   sim::VehicleTruth truth;
@@ -179,23 +223,28 @@ sim::VehicleTruth State(double t, const Eigen::Vector3d& p_W, const Eigen::Vecto
 }
 
 TEST(LandingMonitor, OnlyTouchdownsAfterTheLandingBeganCount) {
-  constexpr double kGear = 0.25;
+  const sim::VehicleOptions vehicle;
+  const double kGear = vehicle.gear_height;
   SuccessCriteria criteria;
   criteria.settle_time_s = 2.0;
-  LandingMonitor monitor(criteria, kGear);
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingMonitor monitor(criteria, vehicle, flat);
   sim::ContactReport contacts;
-  const std::optional<Eigen::Vector3d> site = Eigen::Vector3d(3, 0, 0);
+  const LandingTarget site = SiteAt(Eigen::Vector3d(3, 0, 0));
 
   // a hop at takeoff: the contact monitor counts a touchdown before any landing signal
   contacts.touchdown_count = 1;
-  monitor.Update(State(1.0, {0, 0, kGear}, {0, 0, -0.2}), contacts, false, false, std::nullopt,
-                 false);
+  monitor.Update(State(1.0, {0, 0, kGear}, {0, 0, -0.2}), contacts, false, false, kNoTarget,
+                 kHealthy);
   EXPECT_FALSE(monitor.observation().touched_down);
   // the landing signal while airborne, then the touchdown on the site sinking at 0.4 m/s
-  monitor.Update(State(20.0, {3, 0, 5}, {0, 0, 0}), contacts, true, false, site, false);
+  contacts.foot_in_contact.fill(false);
+  monitor.Update(State(20.0, {3, 0, 5}, {0, 0, 0}), contacts, true, false, site, kHealthy);
   EXPECT_FALSE(monitor.observation().touched_down);
   contacts.touchdown_count = 2;
-  monitor.Update(State(30.0, {3.1, 0, kGear}, {0, 0.3, -0.4}), contacts, true, false, site, false);
+  contacts.foot_in_contact.fill(true);
+  monitor.Update(State(30.0, {3.1, 0, kGear}, {0, 0.3, -0.4}), contacts, true, false, site,
+                 kHealthy);
   const LandingObservation& o = monitor.observation();
   ASSERT_TRUE(o.touched_down);
   EXPECT_DOUBLE_EQ(o.touchdown_time, 30.0);
@@ -203,36 +252,83 @@ TEST(LandingMonitor, OnlyTouchdownsAfterTheLandingBeganCount) {
   EXPECT_NEAR((o.touchdown_p_W - Eigen::Vector3d(3.1, 0, 0)).norm(), 0.0, 1e-12);
   EXPECT_EQ(o.touchdowns_after_landing, 1);
   // the motors stop at 31 s; the state is taken 2 s later, and then the monitor is done
-  monitor.Update(State(31.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  monitor.Update(State(31.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, kHealthy);
   EXPECT_DOUBLE_EQ(o.motors_off_time, 31.0);
-  monitor.Update(State(32.9, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  monitor.Update(State(32.9, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, kHealthy);
   EXPECT_FALSE(monitor.done());
-  monitor.Update(State(33.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, false);
+  monitor.Update(State(33.0, {3.1, 0, kGear}, {0, 0, 0}), contacts, true, true, site, kHealthy);
   EXPECT_TRUE(monitor.done());
   EXPECT_TRUE(o.settled);
-  EXPECT_EQ(o.chosen_site_W, site);
-  EXPECT_TRUE(ScoreLanding(o, Plane(0.0), criteria).success);
+  EXPECT_EQ(o.target, TargetKind::kSite);
+  EXPECT_EQ(o.target_W, site.p_W);
+  EXPECT_TRUE(ScoreLanding(o, flat, criteria).success);
+}
+
+TEST(LandingMonitor, ALaterHarderContactAndALiftOffCount) {
+  const sim::VehicleOptions vehicle;
+  const double kGear = vehicle.gear_height;
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingMonitor monitor(SuccessCriteria{}, vehicle, flat);
+  const LandingTarget site = SiteAt(Eigen::Vector3d(0, 0, 0));
+  sim::ContactReport contacts;
+  monitor.Update(State(10.0, {0, 0, 2}, {0, 0, -0.5}), contacts, true, false, site, kHealthy);
+  // two feet touch at 0.3 m/s: the touchdown
+  contacts.touchdown_count = 1;
+  contacts.foot_in_contact = {true, false, true, false};
+  monitor.Update(State(11.0, {0, 0, kGear}, {0, 0, -0.3}), contacts, true, false, site, kHealthy);
+  EXPECT_NEAR(monitor.observation().impact_speed, 0.3, 1e-12);
+  // the other two come down at 1.2 m/s: that impact is the one judged
+  contacts.foot_in_contact = {true, true, true, true};
+  monitor.Update(State(11.1, {0, 0, kGear}, {0, 0, -1.2}), contacts, true, false, site, kHealthy);
+  EXPECT_NEAR(monitor.observation().impact_speed, 1.2, 1e-12);
+  // it lifts off: every foot 8 cm above the ground
+  contacts.foot_in_contact.fill(false);
+  monitor.Update(State(11.3, {0, 0, kGear + 0.08}, {0, 0, 0}), contacts, true, false, site,
+                 kHealthy);
+  EXPECT_NEAR(monitor.observation().max_bounce, 0.08, 1e-6);
+  contacts.touchdown_count = 2;
+  contacts.foot_in_contact.fill(true);
+  monitor.Update(State(11.5, {0, 0, kGear}, {0, 0, -0.4}), contacts, true, true, site, kHealthy);
+  EXPECT_NEAR(monitor.observation().impact_speed, 1.2, 1e-12);
+  EXPECT_EQ(monitor.observation().touchdowns_after_landing, 2);
+}
+
+TEST(LandingMonitor, AReturnToLaunchReplacesTheAbandonedSite) {
+  const sim::VehicleOptions vehicle;
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingMonitor monitor(SuccessCriteria{}, vehicle, flat);
+  sim::ContactReport contacts;
+  monitor.Update(State(10.0, {4, 4, 5}, {0, 0, 0}), contacts, true, false,
+                 SiteAt(Eigen::Vector3d(4, 4, 0)), kHealthy);
+  EXPECT_EQ(monitor.observation().target, TargetKind::kSite);
+  monitor.Update(State(20.0, {2, 2, 5}, {0, 0, 0}), contacts, true, false,
+                 {TargetKind::kLaunch, Eigen::Vector3d::Zero()}, kHealthy);
+  EXPECT_EQ(monitor.observation().target, TargetKind::kLaunch);
+  EXPECT_EQ(monitor.observation().target_W, Eigen::Vector3d::Zero());
 }
 
 TEST(LandingMonitor, StandingOnTheGroundAtTheSignalIsNoTouchdown) {
-  LandingMonitor monitor(SuccessCriteria{}, 0.25);
+  const sim::VehicleOptions vehicle;
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingMonitor monitor(SuccessCriteria{}, vehicle, flat);
   sim::ContactReport contacts;  // never airborne: no touchdown counted
   contacts.foot_in_contact.fill(true);
-  monitor.Update(State(5.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true,
-                 Eigen::Vector3d(0, 0, 0), false);
-  monitor.Update(State(9.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true,
-                 Eigen::Vector3d(0, 0, 0), false);
+  const LandingTarget site = SiteAt(Eigen::Vector3d(0, 0, 0));
+  monitor.Update(State(5.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true, site, kHealthy);
+  monitor.Update(State(9.0, {0, 0, 0.25}, {0, 0, 0}), contacts, true, true, site, kHealthy);
   EXPECT_FALSE(monitor.observation().touched_down);
   EXPECT_FALSE(monitor.done());
 }
 
 TEST(LandingMonitor, ACrashEndsTheWatch) {
-  LandingMonitor monitor(SuccessCriteria{}, 0.25);
+  const sim::VehicleOptions vehicle;
+  const worlds::GroundTruth flat = Plane(0.0);
+  LandingMonitor monitor(SuccessCriteria{}, vehicle, flat);
   sim::ContactReport contacts;
   contacts.ever_crash_contact = true;
   contacts.first_crash_time = 12.5;
   contacts.first_crash_part = "arm1";
-  monitor.Update(State(12.5, {0, 0, 3}, {0, 0, 0}), contacts, false, false, std::nullopt, false);
+  monitor.Update(State(12.5, {0, 0, 3}, {0, 0, 0}), contacts, false, false, kNoTarget, kHealthy);
   EXPECT_TRUE(monitor.done());
   EXPECT_EQ(monitor.observation().crash_part, "arm1");
   EXPECT_EQ(ScoreLanding(monitor.observation(), Plane(0), SuccessCriteria{}).reason,

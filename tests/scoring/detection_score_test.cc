@@ -24,9 +24,10 @@ perception::SafetyGrid TwoSquares() {
   return g;
 }
 
-// seen: the western half of the grid, as a camera 10 m above x = 5, y = 5 sees it (15.4 x 11.5 m)
+// seen: the western half of the grid, as a camera 10 m above x = 5, y = 5 covers it
+// (15.4 x 11.5 m) on level ground
 SeenMask WestSeen(const perception::SafetyGrid& g) {
-  SeenMask seen(g);
+  SeenMask seen(g, cv::Mat(g.safe.size(), CV_32F, cv::Scalar(0.0f)));
   msgs::CameraIntrinsics k;
   k.width = 640;
   k.height = 480;
@@ -36,8 +37,7 @@ SeenMask WestSeen(const perception::SafetyGrid& g) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
   T.translation() = Eigen::Vector3d(5.0, 5.0, 10.0);
-  EXPECT_EQ(seen.Mark(cv::Mat(480, 640, CV_32F, cv::Scalar(10.0f)), k, T).status,
-            ScoringStatus::kOk);
+  EXPECT_EQ(seen.Mark(k, T, 0.05, 20.0).status, ScoringStatus::kOk);
   return seen;
 }
 
@@ -72,6 +72,21 @@ TEST(ScoreDetection, CountsSitesAndSeenRegions) {
   const DetectionScore missed = ScoreDetection({SiteAt(15.0, 5.0)}, g, seen, 0.5);
   EXPECT_DOUBLE_EQ(missed.precision, 1.0);
   EXPECT_DOUBLE_EQ(missed.recall, 0.0);
+}
+
+TEST(ScoreDetection, NoSitesHaveNoPrecisionAndNothingCoveredHasNoRecall) {
+  const perception::SafetyGrid g = TwoSquares();
+  const SeenMask seen = WestSeen(g);
+  // a detector that claims nothing is not precise: precision is undefined, recall is 0
+  const DetectionScore none = ScoreDetection({}, g, seen, 0.5);
+  ASSERT_EQ(none.status, ScoringStatus::kOk) << none.message;
+  EXPECT_TRUE(std::isnan(none.precision));
+  EXPECT_DOUBLE_EQ(none.recall, 0.0);
+  // a view that covered no safe region says nothing of recall
+  const SeenMask blind(g, cv::Mat(g.safe.size(), CV_32F, cv::Scalar(0.0f)));
+  const DetectionScore unseen = ScoreDetection({SiteAt(3.0, 5.0)}, g, blind, 0.5);
+  EXPECT_DOUBLE_EQ(unseen.precision, 1.0);
+  EXPECT_TRUE(std::isnan(unseen.recall));
 }
 
 TEST(ScoreDetection, BadInputIsNamedNotThrown) {

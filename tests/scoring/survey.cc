@@ -58,16 +58,13 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
 
   render::TestScene scene = CameraScene(world);
   render::StereoRig rig(scene.model.get(), scene.camera, options.rig, 1);
-  const bool exact = options.rig.depth_mode == render::DepthMode::kGroundTruth;
-  std::optional<render::StereoRig> truth_rig;
-  if (!exact) truth_rig.emplace(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
   const std::optional<perception::PerceptionOptions> preset = perception::Preset(options.preset);
   if (!preset) throw std::invalid_argument("survey: no preset " + options.preset);
   perception::PerceptionOptions paper_options = *preset;
   perception::PerceptionOptions px4_options = paper_options;
   px4_options.detector = perception::DetectorKind::kPx4;
   perception::SitePipeline paper(paper_options), px4(px4_options);
-  SeenMask seen(grid);
+  SeenMask seen(grid, HeightGridFromTruth(truth));
 
   SurveyResult result;
   for (const Eigen::Vector3d& p_W : left_camera_positions) {
@@ -82,13 +79,9 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
     input.footprint_radius = footprint;
     paper.Process(input);
     px4.Process(input);
-    cv::Mat truth_depth = input.depth;
-    if (truth_rig) {
-      const render::StereoRenderResult gt = truth_rig->Render(scene.data.get(), 0.0);
-      if (!gt.status.ok()) throw std::runtime_error("survey: a gt frame did not render");
-      truth_depth = gt.frame.depth;
-    }
-    const MarkResult mark = seen.Mark(truth_depth, input.intrinsics, input.T_W_C);
+    // the true camera pose: what the view covered on ground truth, whatever the depth made of it
+    const MarkResult mark =
+        seen.Mark(input.intrinsics, input.T_W_C, options.rig.d_min, options.rig.d_max);
     if (mark.status != ScoringStatus::kOk) throw std::runtime_error("survey: " + mark.message);
     ++result.frames;
   }
