@@ -1,5 +1,7 @@
-# lander_bench first: each module's tests folder adds its benchmarks to it
+# lander_bench first: each module's tests folder adds its benchmarks to it; then the helpers the
+# folders share (tests/support, lander::test_support)
 add_subdirectory(bench)
+add_subdirectory(support)
 add_subdirectory(sim)
 add_subdirectory(fly)
 add_subdirectory(perception)

@@ -36,10 +36,12 @@ bool IsFinite(const msgs::TrajectorySample& s) {
          s.j_W.allFinite() && std::isfinite(s.yaw);
 }
 
+using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
 // the data nlopt's callbacks need
 struct Callback {
   const Eigen::VectorXd* z_star;
-  const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>* G;
+  const RowMajorMatrix* G;
   const Eigen::VectorXd* h;
   int evaluations = 0;
 };
@@ -60,9 +62,43 @@ void Constraints(unsigned m, double* result, unsigned n, const double* x, double
   const Eigen::Map<const Eigen::VectorXd> z(x, n);
   Eigen::Map<Eigen::VectorXd>(result, m) = (*c->G) * z - *c->h;
   if (grad != nullptr) {
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(grad, m, n) =
-        *c->G;
+    Eigen::Map<RowMajorMatrix>(grad, m, n) = *c->G;
   }
+}
+
+struct SlsqpResult {
+  nlopt::result result = nlopt::FAILURE;
+  int evaluations = 0;  // of the objective
+  std::string failure;  // what nlopt threw, if it did
+};
+
+// one SLSQP solve of min |z - z_star|^2 / 2 subject to G z <= h, started from z, which it leaves
+// at the solution (or at nlopt's last iterate when it throws, judged by the caller like any other)
+SlsqpResult SolveSlsqp(const MpcOptions& o, const Eigen::VectorXd& z_star, const RowMajorMatrix& G,
+                       const Eigen::VectorXd& h, Eigen::VectorXd& z) {
+  const int n = static_cast<int>(z.size());
+  Callback callback{&z_star, &G, &h};
+  nlopt::opt opt(nlopt::LD_SLSQP, n);
+  opt.set_min_objective(Objective, &callback);
+  if (G.rows() > 0) {
+    opt.add_inequality_mconstraint(Constraints, &callback,
+                                   std::vector<double>(G.rows(), o.constraint_tolerance));
+  }
+  opt.set_xtol_rel(o.tolerance);
+  opt.set_xtol_abs(o.tolerance);
+  opt.set_maxeval(o.max_evaluations);
+  std::vector<double> x(z.data(), z.data() + n);
+  double value = 0.0;
+  SlsqpResult out;
+  try {
+    out.result = opt.optimize(x, value);
+  } catch (const std::exception& e) {
+    out.failure = e.what();
+    out.result = opt.last_optimize_result();
+  }
+  out.evaluations = callback.evaluations;
+  z = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+  return out;
 }
 
 }  // namespace
@@ -164,6 +200,63 @@ void PositionMpc::AddVelocityRow(Limit limit, int step, const Eigen::Vector3d& d
   rows_.push_back({limit, step, direction, reach});
 }
 
+MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler& reference,
+                              MpcPlan* plan) const {
+  const auto start = std::chrono::steady_clock::now();
+  MpcSummary summary;
+  auto finish = [&](MpcSummary s) {
+    s.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return s;
+  };
+
+  std::vector<msgs::TrajectorySample> samples;
+  if (!SampleReference(problem, reference, &samples)) {
+    HoldLastCommand(problem, samples, plan);
+    summary.status = ControlStatus::kInvalidInput;
+    summary.message = "non-finite state or reference, or sink bounds not one per step";
+    return finish(summary);
+  }
+  if (std::string why = CheckReference(samples); !why.empty()) {
+    summary.status = ControlStatus::kReferenceInfeasible;
+    summary.message = why;
+  }
+  const Condensed qp = CondenseCost(problem, samples);
+  const Eigen::VectorXd h = RightHandSides(problem, qp.v_free);
+  const Eigen::VectorXd solved = SolveWithWorkingSet(qp, h, HasWarmStart(problem), &summary);
+  WritePlan(problem, samples, qp, solved, plan, &summary);
+  return finish(summary);
+}
+
+// the reference at now and at every prediction step; false when it or the state is not finite,
+// or the sink bounds are not one per step (samples past the first bad one stay default)
+bool PositionMpc::SampleReference(const MpcProblem& problem, const TrajectorySampler& reference,
+                                  std::vector<msgs::TrajectorySample>* samples) const {
+  samples->assign(steps_ + 1, msgs::TrajectorySample{});
+  bool finite =
+      std::isfinite(problem.t) && problem.p_W.allFinite() && problem.v_W.allFinite() &&
+      problem.a_W.allFinite() && problem.disturbance_W.allFinite() &&
+      problem.previous_command_W.allFinite() &&
+      (problem.max_sink_speed.empty() || static_cast<int>(problem.max_sink_speed.size()) == steps_);
+  for (double v : problem.max_sink_speed) finite = finite && !std::isnan(v);
+  for (int k = 0; k <= steps_ && finite; ++k) {
+    (*samples)[k] = reference(problem.t + k * options_.step);
+    finite = IsFinite((*samples)[k]);
+  }
+  return finite;
+}
+
+// nothing to optimise against: keep the previous command, which met the limits
+void PositionMpc::HoldLastCommand(const MpcProblem& problem,
+                                  const std::vector<msgs::TrajectorySample>& samples,
+                                  MpcPlan* plan) const {
+  plan->commands_W.assign(
+      blocks_, HasWarmStart(problem) ? problem.warm_start.front() : Eigen::Vector3d::Zero());
+  plan->p_W.assign(steps_, problem.p_W);
+  plan->v_W.assign(steps_, problem.v_W);
+  plan->yaw = std::isfinite(samples[0].yaw) ? samples[0].yaw : plan->yaw;
+}
+
+// the first limit the reference breaks, as a message; "" when it meets them all
 std::string PositionMpc::CheckReference(const std::vector<msgs::TrajectorySample>& samples) const {
   const MpcOptions& o = options_;
   const double g = o.gravity;
@@ -201,50 +294,14 @@ std::string PositionMpc::CheckReference(const std::vector<msgs::TrajectorySample
   return "";
 }
 
-MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler& reference,
-                              MpcPlan* plan) const {
-  const auto start = std::chrono::steady_clock::now();
+// per axis: the free response, the linear cost term f and the whitened optimum z* = -M' f
+PositionMpc::Condensed PositionMpc::CondenseCost(
+    const MpcProblem& problem, const std::vector<msgs::TrajectorySample>& samples) const {
   const MpcOptions& o = options_;
-  MpcSummary summary;
-  auto finish = [&](MpcSummary s) {
-    s.solve_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return s;
-  };
-
-  // the reference at now and at every prediction step
-  std::vector<msgs::TrajectorySample> samples(steps_ + 1);
-  bool finite =
-      std::isfinite(problem.t) && problem.p_W.allFinite() && problem.v_W.allFinite() &&
-      problem.a_W.allFinite() && problem.disturbance_W.allFinite() &&
-      problem.previous_command_W.allFinite() &&
-      (problem.max_sink_speed.empty() || static_cast<int>(problem.max_sink_speed.size()) == steps_);
-  for (double v : problem.max_sink_speed) finite = finite && !std::isnan(v);
-  for (int k = 0; k <= steps_ && finite; ++k) {
-    samples[k] = reference(problem.t + k * o.step);
-    finite = IsFinite(samples[k]);
-  }
-  const bool warm = static_cast<int>(problem.warm_start.size()) == blocks_;
-  if (!finite) {
-    // nothing to optimise against: keep the previous command, which met the limits
-    plan->commands_W.assign(blocks_, warm ? problem.warm_start.front() : Eigen::Vector3d::Zero());
-    plan->p_W.assign(steps_, problem.p_W);
-    plan->v_W.assign(steps_, problem.v_W);
-    plan->yaw = std::isfinite(samples[0].yaw) ? samples[0].yaw : plan->yaw;
-    summary.status = ControlStatus::kInvalidInput;
-    summary.message = "non-finite state or reference, or sink bounds not one per step";
-    return finish(summary);
-  }
-  if (std::string why = CheckReference(samples); !why.empty()) {
-    summary.status = ControlStatus::kReferenceInfeasible;
-    summary.message = why;
-  }
-
-  // per axis: the free response, the linear cost term f and the whitened optimum z* = -M' f
+  const bool warm = HasWarmStart(problem);
   const int n = 3 * blocks_;
-  Eigen::VectorXd z_star(n), z(n);
-  Eigen::MatrixXd v_free(steps_, 3);
-  double constant = 0.0;
-  std::vector<Eigen::VectorXd> f(3);
+  Condensed qp{Eigen::VectorXd(n), Eigen::VectorXd(n), Eigen::MatrixXd(steps_, 3),
+               std::vector<Eigen::VectorXd>(3), 0.0};
   for (int a = 0; a < 3; ++a) {
     const Axis& x = axis_[a];
     const Eigen::Vector3d s0(problem.p_W[a], problem.v_W[a], problem.a_W[a]);
@@ -265,22 +322,27 @@ MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler
     }
     const Eigen::VectorXd b_p = x.Phi_p * s0 + x.Psi_p * d - p_ref;
     const Eigen::VectorXd b_v = x.Phi_v * s0 + x.Psi_v * d;
-    v_free.col(a) = b_v;
+    qp.v_free.col(a) = b_v;
     const Eigen::VectorXd e_v = b_v - v_ref;
     const double u_prev = problem.previous_command_W[a];
-    f[a] = 2.0 * (x.Gamma_p.transpose() * x.w_p.cwiseProduct(b_p) +
-                  x.Gamma_v.transpose() * x.w_v.cwiseProduct(e_v) - x.r.cwiseProduct(u_ref));
-    f[a][0] -= 2.0 * x.r_rate * u_prev;
-    constant += x.w_p.dot(b_p.cwiseAbs2()) + x.w_v.dot(e_v.cwiseAbs2()) +
-                x.r.dot(u_ref.cwiseAbs2()) + x.r_rate * u_prev * u_prev;
-    z_star.segment(a * blocks_, blocks_) = -x.M.transpose() * f[a];
+    qp.f[a] = 2.0 * (x.Gamma_p.transpose() * x.w_p.cwiseProduct(b_p) +
+                     x.Gamma_v.transpose() * x.w_v.cwiseProduct(e_v) - x.r.cwiseProduct(u_ref));
+    qp.f[a][0] -= 2.0 * x.r_rate * u_prev;
+    qp.constant += x.w_p.dot(b_p.cwiseAbs2()) + x.w_v.dot(e_v.cwiseAbs2()) +
+                   x.r.dot(u_ref.cwiseAbs2()) + x.r_rate * u_prev * u_prev;
+    qp.z_star.segment(a * blocks_, blocks_) = -x.M.transpose() * qp.f[a];
     Eigen::VectorXd u0(blocks_);
     for (int j = 0; j < blocks_; ++j) u0[j] = warm ? problem.warm_start[j][a] : u_ref[j];
-    z.segment(a * blocks_, blocks_) = x.L.transpose() * u0;
+    qp.z.segment(a * blocks_, blocks_) = x.L.transpose() * u0;
   }
+  return qp;
+}
 
-  // right-hand sides; a velocity bound the vehicle cannot meet even braking (it breaks it now,
-  // or its lag carries it past) closes in at a deceleration it can give, so they stay feasible
+// right-hand sides; a velocity bound the vehicle cannot meet even braking (it breaks it now,
+// or its lag carries it past) closes in at a deceleration it can give, so they stay feasible
+Eigen::VectorXd PositionMpc::RightHandSides(const MpcProblem& problem,
+                                            const Eigen::MatrixXd& v_free) const {
+  const MpcOptions& o = options_;
   Eigen::VectorXd h(rows_.size());
   for (size_t i = 0; i < rows_.size(); ++i) {
     const Row& row = rows_[i];
@@ -319,11 +381,17 @@ MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler
       h[i] = bound;
     }
   }
+  return h;
+}
 
-  // constraint generation: nlopt solves with a working set of rows (those the starting guess
-  // comes near, or without one those the unconstrained optimum breaks), and any row its
-  // solution breaks joins the set for another solve. when none is broken, the solution is the
-  // full problem's optimum (optimal over a larger feasible set, and inside the smaller one).
+// constraint generation: nlopt solves with a working set of rows (those the starting guess
+// comes near, or without one those the unconstrained optimum breaks), and any row its
+// solution breaks joins the set for another solve. when none is broken, the solution is the
+// full problem's optimum (optimal over a larger feasible set, and inside the smaller one)
+Eigen::VectorXd PositionMpc::SolveWithWorkingSet(const Condensed& qp, const Eigen::VectorXd& h,
+                                                 bool warm, MpcSummary* summary) const {
+  const MpcOptions& o = options_;
+  const int n = 3 * blocks_;
   const int m = static_cast<int>(rows_.size());
   std::vector<bool> in_set(m, false);
   std::vector<int> working;
@@ -340,16 +408,15 @@ MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler
   };
   // the last plan's active rows when there is one: in flight the set changes little per cycle
   if (warm) {
-    add(G_ * z - h, -kWorkingSetMargin);
+    add(G_ * qp.z - h, -kWorkingSetMargin);
   } else {
-    add(G_ * z_star - h, -kWorkingSetMargin);
+    add(G_ * qp.z_star - h, -kWorkingSetMargin);
   }
 
-  Eigen::VectorXd solved = z;
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> G_set;
+  Eigen::VectorXd solved = qp.z;
+  RowMajorMatrix G_set;
   Eigen::VectorXd h_set;
-  nlopt::result result = nlopt::FAILURE;
-  std::string failure;
+  SlsqpResult round_result;
   for (int round = 1;; ++round) {
     G_set.resize(working.size(), n);
     h_set.resize(working.size());
@@ -357,58 +424,46 @@ MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler
       G_set.row(r) = G_.row(working[r]);
       h_set[r] = h[working[r]];
     }
-    Callback callback{&z_star, &G_set, &h_set};
-    nlopt::opt opt(nlopt::LD_SLSQP, n);
-    opt.set_min_objective(Objective, &callback);
-    if (!working.empty()) {
-      opt.add_inequality_mconstraint(Constraints, &callback,
-                                     std::vector<double>(working.size(), o.constraint_tolerance));
-    }
-    opt.set_xtol_rel(o.tolerance);
-    opt.set_xtol_abs(o.tolerance);
-    opt.set_maxeval(o.max_evaluations);
-    std::vector<double> x(solved.data(), solved.data() + n);
-    double value = 0.0;
-    failure.clear();
-    try {
-      result = opt.optimize(x, value);
-    } catch (const std::exception& e) {
-      // nlopt leaves its last iterate in x; judged below like any other
-      failure = e.what();
-      result = opt.last_optimize_result();
-    }
-    summary.iterations += callback.evaluations;
-    summary.rounds = round;
-    solved = Eigen::Map<const Eigen::VectorXd>(x.data(), n);
+    round_result = SolveSlsqp(o, qp.z_star, G_set, h_set, solved);
+    summary->iterations += round_result.evaluations;
+    summary->rounds = round;
     if (!solved.allFinite()) break;
     const Eigen::VectorXd slack = G_ * solved - h;
     // rows it breaks join; after a few rounds every row does, so it always ends
     if (add(slack, round < kMaxRounds ? o.constraint_tolerance : -INFINITY) == 0) break;
   }
-  summary.nlopt_result = static_cast<int>(result);
-  summary.working_constraints = static_cast<int>(working.size());
-  summary.max_violation =
+  summary->nlopt_result = static_cast<int>(round_result.result);
+  summary->working_constraints = static_cast<int>(working.size());
+  summary->max_violation =
       solved.allFinite() ? std::max(0.0, (G_ * solved - h).maxCoeff()) : INFINITY;
-  if (summary.max_violation > 10.0 * o.constraint_tolerance) {
-    summary.status = ControlStatus::kSolverFailed;
+  if (summary->max_violation > 10.0 * o.constraint_tolerance) {
+    summary->status = ControlStatus::kSolverFailed;
+    const std::string& failure = round_result.failure;
     std::ostringstream out;
-    out << "nlopt result " << summary.nlopt_result << (failure.empty() ? "" : " (" + failure + ")")
-        << ", constraint violation " << summary.max_violation;
-    summary.message = out.str();
+    out << "nlopt result " << summary->nlopt_result << (failure.empty() ? "" : " (" + failure + ")")
+        << ", constraint violation " << summary->max_violation;
+    summary->message = out.str();
     // fall back on the starting guess, which the caller built from a plan that met the limits
-    solved = z;
+    solved = qp.z;
   }
+  return solved;
+}
 
+// the commands of the solution, the states they are predicted to give and its cost
+void PositionMpc::WritePlan(const MpcProblem& problem,
+                            const std::vector<msgs::TrajectorySample>& samples, const Condensed& qp,
+                            const Eigen::VectorXd& solved, MpcPlan* plan,
+                            MpcSummary* summary) const {
   plan->commands_W.assign(blocks_, Eigen::Vector3d::Zero());
   plan->p_W.assign(steps_, Eigen::Vector3d::Zero());
   plan->v_W.assign(steps_, Eigen::Vector3d::Zero());
   plan->yaw = samples[0].yaw;
-  summary.cost = constant;
+  summary->cost = qp.constant;
   for (int a = 0; a < 3; ++a) {
     const Axis& x = axis_[a];
     const Eigen::VectorXd za = solved.segment(a * blocks_, blocks_);
     const Eigen::VectorXd U = x.M * za;
-    summary.cost += 0.5 * za.squaredNorm() + f[a].dot(U);
+    summary->cost += 0.5 * za.squaredNorm() + qp.f[a].dot(U);
     const Eigen::Vector3d s0(problem.p_W[a], problem.v_W[a], problem.a_W[a]);
     const double d = problem.disturbance_W[a];
     const Eigen::VectorXd p = x.Phi_p * s0 + x.Psi_p * d + x.Gamma_p * U;
@@ -419,7 +474,6 @@ MpcSummary PositionMpc::Solve(const MpcProblem& problem, const TrajectorySampler
       plan->v_W[k][a] = v[k];
     }
   }
-  return finish(summary);
 }
 
 std::vector<Eigen::Vector3d> PositionMpc::Shift(const MpcPlan& plan, double elapsed) const {

@@ -103,9 +103,36 @@ class PositionMpc {
     double reach = 0.0;  // s, velocity along the row per m/s^2 commanded along it throughout
   };
 
-  std::string CheckReference(const std::vector<msgs::TrajectorySample>& samples) const;
+  // the quadratic programme of one solve over the whitened inputs z (U = M z per axis): the
+  // cost is |z - z_star|^2 / 2 plus a constant
+  struct Condensed {
+    Eigen::VectorXd z_star;          // the unconstrained optimum
+    Eigen::VectorXd z;               // the starting guess: the warm start, or the feed-forward
+    Eigen::MatrixXd v_free;          // m/s, steps x 3: the predicted velocity at zero commands
+    std::vector<Eigen::VectorXd> f;  // per axis, the cost's linear term in U
+    double constant = 0.0;           // the cost at U = 0
+  };
+
   void AddInputRow(Limit limit, int block, const Eigen::Vector3d& coefficients);
   void AddVelocityRow(Limit limit, int step, const Eigen::Vector3d& direction);
+
+  // the phases of Solve, in order
+  bool HasWarmStart(const MpcProblem& problem) const {
+    return static_cast<int>(problem.warm_start.size()) == blocks_;
+  }
+  bool SampleReference(const MpcProblem& problem, const TrajectorySampler& reference,
+                       std::vector<msgs::TrajectorySample>* samples) const;
+  void HoldLastCommand(const MpcProblem& problem,
+                       const std::vector<msgs::TrajectorySample>& samples, MpcPlan* plan) const;
+  std::string CheckReference(const std::vector<msgs::TrajectorySample>& samples) const;
+  Condensed CondenseCost(const MpcProblem& problem,
+                         const std::vector<msgs::TrajectorySample>& samples) const;
+  Eigen::VectorXd RightHandSides(const MpcProblem& problem, const Eigen::MatrixXd& v_free) const;
+  Eigen::VectorXd SolveWithWorkingSet(const Condensed& qp, const Eigen::VectorXd& h, bool warm,
+                                      MpcSummary* summary) const;
+  void WritePlan(const MpcProblem& problem, const std::vector<msgs::TrajectorySample>& samples,
+                 const Condensed& qp, const Eigen::VectorXd& solved, MpcPlan* plan,
+                 MpcSummary* summary) const;
 
   MpcOptions options_;
   int blocks_;

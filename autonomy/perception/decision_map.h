@@ -20,10 +20,10 @@ struct DecisionInputs {
   const cv::Mat* j_n;  // eq. 5, already in [0, 1], not normalised (the paper normalises the others)
   const cv::Mat* j_ec;  // distance, m
   Normalisation de, fl, ec;
-  float c1, c2, c3, c4;  // eq. 6 weights
+  float c1, c2, c3, c4;  // eq. 7 weights
 };
 
-// J = c1 J_DE + c2 J_FL + c3 J_N + c4 J_EC (eq. 6) over the normalised maps; NaN where invalid
+// J = c1 J_DE + c2 J_FL + c3 J_N + c4 J_EC (eq. 7) over the normalised maps; NaN where invalid
 // (where J_DE is NaN)
 void ComputeDecisionMap(const DecisionInputs& in, cv::Mat& decision);
 

@@ -1,11 +1,16 @@
 #pragma once
 
 #include <opencv2/core/mat.hpp>
+#include <string>
 #include <string_view>
 #include <vector>
 
 #include "autonomy/perception/cell_table.h"
+#include "autonomy/perception/decision_map.h"
+#include "autonomy/perception/depth_accuracy.h"
 #include "autonomy/perception/detector.h"
+#include "autonomy/perception/energy.h"
+#include "autonomy/perception/flatness.h"
 #include "autonomy/perception/paper_detector_options.h"
 #include "autonomy/perception/steepness.h"
 #include "autonomy/perception/surface_scale.h"
@@ -13,7 +18,7 @@
 namespace lander::perception {
 
 // the paper's landing-site detector (section III-B) on one depth frame: the costmaps J_DE, J_FL,
-// J_N, J_EC, the decision map J (eq. 6), and the dense candidates after the footprint filter.
+// J_N, J_EC, the decision map J (eq. 7), and the dense candidates after the footprint filter.
 // timing stages, in the order of the paper's Table I: depth_accuracy, flatness, steepness
 // (includes choosing the geometry's scale, the averaging of noisy depth and the back-projection
 // to the world frame; it runs before flatness, which uses the slopes and the averaged depth),
@@ -29,7 +34,30 @@ class PaperDetector final : public Detector {
   const PaperDetectorOptions& options() const { return options_; }
 
  private:
+  // the depth the geometry (normals, edges, the footprint's size) comes from: the depth as it
+  // came, or on noisy depth its box average (surface_scale.h)
+  struct Geometry {
+    const cv::Mat* depth;
+    const cv::Mat* valid;
+    int box = 1;  // px, side of the averaging box; 1: none
+    bool smoothed() const { return box > 1; }
+  };
+
+  bool CheckInput(const FrameInput& input, FrameResult& result) const;
+  Geometry ChooseGeometry(const FrameInput& input, FrameResult& result);
+  void ComputeWorldSteepness(const FrameInput& input, const Geometry& geometry);
+  size_t SteepnessBytes(const Geometry& geometry) const;
+  FlatnessOptions FlatnessSettings(const Geometry& geometry) const;
+  Normalisation ComputeFinalMap(const DepthStats& range, const FlatnessStats& flatness,
+                                const EnergyStats& energy);
+  int DetectDenseSites(const FrameInput& input, const Geometry& geometry,
+                       std::vector<DenseSite>& dense);
+  std::string Describe(const FrameResult& result) const;
+  void KeepLayers(const Normalisation& energy_score, FrameResult& result) const;
+
   PaperDetectorOptions options_;
+  double max_slope_;    // rad, theta_th (eq. 5)
+  float min_cos_tilt_;  // cos(theta_th)
   // work buffers, one per intermediate map
   cv::Mat depth_, valid_, j_de_;
   SurfaceScaleWork scale_work_;

@@ -22,7 +22,7 @@ std::string PaperDetectorOptions::Validate() const {
     if (!IsInUnitInterval(w.value)) return FieldError(w.name, w.value, "must be in [0, 1]");
     sum += w.value;
   }
-  // eq. 6 constrains the weights to sum to one; 1e-6 forgives decimal round-off only
+  // eq. 7 constrains the weights to sum to one; 1e-6 forgives decimal round-off only
   if (std::abs(sum - 1.0) > 1e-6)
     return FieldError(
         "weights (weight_depth_accuracy + weight_flatness + weight_steepness + "

@@ -10,7 +10,7 @@ struct PaperDetectorOptions {
   double min_depth = 0.05;  // m
   double max_depth = 20.0;  // m
 
-  // eq. 6 weights, each in [0, 1], summing to 1
+  // eq. 7 weights, each in [0, 1], summing to 1
   double weight_depth_accuracy = 0.05;  // c1, J_DE
   double weight_flatness = 0.40;        // c2, J_FL
   double weight_steepness = 0.40;       // c3, J_N

@@ -65,6 +65,58 @@ void Px4Detector::Reset() {
   anchored_ = false;
 }
 
+FrameResult Px4Detector::Detect(const FrameInput& input) {
+  FrameResult result;
+  if (std::string error = ValidateFrameInput(input); !error.empty()) {
+    result.status = FrameStatus::kInvalidInput;
+    result.message = std::move(error);
+    return result;
+  }
+  StageTimes& timing = result.timing;
+  Stopwatch watch;
+
+  AnchorGrid(input.vehicle_p_W);
+  const int valid = BinPointCloud(input);
+  timing.Add("binning", watch.Lap(), count_.size() * (sizeof(int) + 2 * sizeof(float)));
+  result.valid_pixels = valid;
+  if (valid == 0) {
+    result.status = FrameStatus::kNoValidDepth;
+    result.message = "no pixel has depth in [" + std::to_string(options_.min_depth) + ", " +
+                     std::to_string(options_.max_depth) + "] m: no sites";
+    return result;
+  }
+
+  FilterOverFrames();
+  timing.Add("filter", watch.Lap(), mean_.size() * (2 * sizeof(float) + 1));
+
+  DecideLandable();
+  timing.Add("landability", watch.Lap(), 2 * land_.size());
+
+  ApplyHysteresis();
+  timing.Add("hysteresis", watch.Lap(), hysteresis_.size() * (sizeof(float) + 2));
+
+  FindLandablePatches(input, result.dense);
+  result.candidate_pixels = static_cast<int>(result.dense.size());
+  timing.Add("sites", watch.Lap(), result.dense.capacity() * sizeof(DenseSite));
+
+  result.message = std::to_string(result.dense.size()) + " landable patch centres in a " +
+                   std::to_string(n_) + "x" + std::to_string(n_) + " grid";
+  if (options_.keep_layers) KeepLayers(result);
+  return result;
+}
+
+// the grid follows the vehicle in whole cells (SafeLandingPlanner::setFilterLimits)
+void Px4Detector::AnchorGrid(const Eigen::Vector3d& vehicle_p_W) {
+  const double cell = options_.cell_size;
+  const int64_t ox = static_cast<int64_t>(std::floor(vehicle_p_W.x() / cell)) - n_ / 2;
+  const int64_t oy = static_cast<int64_t>(std::floor(vehicle_p_W.y() / cell)) - n_ / 2;
+  if (anchored_ && (ox != origin_x_ || oy != origin_y_))
+    ShiftHistory(static_cast<int>(ox - origin_x_), static_cast<int>(oy - origin_y_));
+  origin_x_ = ox;
+  origin_y_ = oy;
+  anchored_ = true;
+}
+
 void Px4Detector::ShiftHistory(int dx, int dy) {
   if (std::abs(dx) >= n_ || std::abs(dy) >= n_) {
     Reset();
@@ -77,28 +129,11 @@ void Px4Detector::ShiftHistory(int dx, int dy) {
   Shift(hysteresis_seen_, n_, dx, dy, uint8_t{0});
 }
 
-FrameResult Px4Detector::Detect(const FrameInput& input) {
-  FrameResult result;
-  if (std::string error = ValidateFrameInput(input); !error.empty()) {
-    result.status = FrameStatus::kInvalidInput;
-    result.message = std::move(error);
-    return result;
-  }
-  StageTimes& timing = result.timing;
-  Stopwatch watch;
+// processPointcloud: online mean and variance of z per cell (Welford, population variance).
+// returns the pixels with depth in range
+int Px4Detector::BinPointCloud(const FrameInput& input) {
   const int n = n_;
   const double cell = options_.cell_size;
-
-  // the grid follows the vehicle in whole cells (SafeLandingPlanner::setFilterLimits)
-  const int64_t ox = static_cast<int64_t>(std::floor(input.vehicle_p_W.x() / cell)) - n / 2;
-  const int64_t oy = static_cast<int64_t>(std::floor(input.vehicle_p_W.y() / cell)) - n / 2;
-  if (anchored_ && (ox != origin_x_ || oy != origin_y_))
-    ShiftHistory(static_cast<int>(ox - origin_x_), static_cast<int>(oy - origin_y_));
-  origin_x_ = ox;
-  origin_y_ = oy;
-  anchored_ = true;
-
-  // processPointcloud: online mean and variance of z per cell (Welford, population variance)
   std::fill(count_.begin(), count_.end(), 0);
   std::fill(mean_now_.begin(), mean_now_.end(), 0.0f);
   std::fill(var_now_.begin(), var_now_.end(), 0.0f);
@@ -106,8 +141,8 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
   const Eigen::Matrix3d R = input.T_W_C.linear();
   // the point relative to the grid corner, in cells
   const Eigen::Vector3d t =
-      input.T_W_C.translation() -
-      Eigen::Vector3d(static_cast<double>(ox) * cell, static_cast<double>(oy) * cell, 0.0);
+      input.T_W_C.translation() - Eigen::Vector3d(static_cast<double>(origin_x_) * cell,
+                                                  static_cast<double>(origin_y_) * cell, 0.0);
   const float lo = static_cast<float>(options_.min_depth),
               hi = static_cast<float>(options_.max_depth);
   int valid = 0;
@@ -131,16 +166,11 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
       var_now_[c] = m2 / seq;
     }
   }
-  timing.Add("binning", watch.Lap(), count_.size() * (sizeof(int) + 2 * sizeof(float)));
-  result.valid_pixels = valid;
-  if (valid == 0) {
-    result.status = FrameStatus::kNoValidDepth;
-    result.message = "no pixel has depth in [" + std::to_string(options_.min_depth) + ", " +
-                     std::to_string(options_.max_depth) + "] m: no sites";
-    return result;
-  }
+  return valid;
+}
 
-  // Grid::combine: mean and variance low-pass filtered over frames
+// Grid::combine: mean and variance low-pass filtered over frames
+void Px4Detector::FilterOverFrames() {
   const float alpha = static_cast<float>(options_.alpha);
   for (size_t c = 0; c < mean_.size(); ++c) {
     if (options_.warm_start && !seen_[c]) {
@@ -154,36 +184,39 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
     var_[c] = alpha * var_[c] + (1.0f - alpha) * var_now_[c];
     seen_[c] = 1;
   }
-  timing.Add("filter", watch.Lap(), mean_.size() * (2 * sizeof(float) + 1));
+}
 
-  // isLandingPossible: enough points and a small std dev, then the neighbourhood smoothing
+// isLandingPossible: enough points and a small std dev, then the neighbourhood smoothing
+void Px4Detector::DecideLandable() {
+  const int n = n_;
   std::vector<uint8_t> land0(land_.size());
   for (size_t c = 0; c < land0.size(); ++c)
     land0[c] = !(count_[c] < options_.n_points_threshold ||
                  std::sqrt(var_[c]) > options_.std_dev_threshold);
   const int s = options_.smoothing_size;
-  if (s > 0) {
-    const float mean_thr = static_cast<float>(options_.mean_diff_threshold);
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        int land_count = 0, diff_count = 0;
-        const float m = mean_[At(i, j)];
-        for (int a = i - s; a <= i + s; ++a)
-          for (int b = j - s; b <= j + s; ++b) {
-            const bool inside = a >= 0 && a < n && b >= 0 && b < n;
-            // the padding is zero for both the decision and the mean, as PX4's padded matrices
-            land_count += inside ? land0[At(a, b)] : 0;
-            diff_count += std::abs(m - (inside ? mean_[At(a, b)] : 0.0f)) > mean_thr;
-          }
-        land_[At(i, j)] =
-            land_count > options_.min_n_land_cells && diff_count <= options_.max_n_mean_diff_cells;
-      }
-  } else {
+  if (s <= 0) {
     land_ = land0;
+    return;
   }
-  timing.Add("landability", watch.Lap(), 2 * land_.size());
+  const float mean_thr = static_cast<float>(options_.mean_diff_threshold);
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      int land_count = 0, diff_count = 0;
+      const float m = mean_[At(i, j)];
+      for (int a = i - s; a <= i + s; ++a)
+        for (int b = j - s; b <= j + s; ++b) {
+          const bool inside = a >= 0 && a < n && b >= 0 && b < n;
+          // the padding is zero for both the decision and the mean, as PX4's padded matrices
+          land_count += inside ? land0[At(a, b)] : 0;
+          diff_count += std::abs(m - (inside ? mean_[At(a, b)] : 0.0f)) > mean_thr;
+        }
+      land_[At(i, j)] =
+          land_count > options_.min_n_land_cells && diff_count <= options_.max_n_mean_diff_cells;
+    }
+}
 
-  // WaypointGenerator::runLoiter: the decision filtered over frames and thresholded
+// WaypointGenerator::runLoiter: the decision filtered over frames and thresholded
+void Px4Detector::ApplyHysteresis() {
   const float beta = static_cast<float>(options_.beta);
   for (size_t c = 0; c < land_.size(); ++c) {
     if (options_.warm_start && !hysteresis_seen_[c])
@@ -193,9 +226,15 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
     hysteresis_seen_[c] = 1;
     can_land_[c] = hysteresis_[c] > options_.can_land_threshold;
   }
-  timing.Add("hysteresis", watch.Lap(), hysteresis_.size() * (sizeof(float) + 2));
+}
 
-  // WaypointGenerator::evaluatePatch: a circular patch (hypot < r + 0.5) all landable
+// WaypointGenerator::evaluatePatch: a site at the centre of every circular patch
+// (hypot < r + 0.5) that is all landable
+void Px4Detector::FindLandablePatches(const FrameInput& input,
+                                      std::vector<DenseSite>& dense) const {
+  const int n = n_;
+  const double cell = options_.cell_size;
+  const msgs::CameraIntrinsics& k = input.intrinsics;
   const int r = options_.smoothing_land_cell;
   const Eigen::Isometry3d T_C_W = input.T_W_C.inverse();
   for (int i = r; i + r < n; ++i)
@@ -215,8 +254,9 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
         }
       if (!all) continue;
       DenseSite site;
-      site.p_W = Eigen::Vector3d((static_cast<double>(ox) + i + 0.5) * cell,
-                                 (static_cast<double>(oy) + j + 0.5) * cell, mean_[At(i, j)]);
+      site.p_W =
+          Eigen::Vector3d((static_cast<double>(origin_x_) + i + 0.5) * cell,
+                          (static_cast<double>(origin_y_) + j + 0.5) * cell, mean_[At(i, j)]);
       // slope of the filtered means by central differences across the cell
       const double gx =
           (i > 0 && i + 1 < n) ? (mean_[At(i + 1, j)] - mean_[At(i - 1, j)]) / (2 * cell) : 0.0;
@@ -231,23 +271,19 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
                                                static_cast<float>(k.fy * p_C.y() / p_C.z() + k.cy))
                                  : cv::Point2f(std::numeric_limits<float>::quiet_NaN(),
                                                std::numeric_limits<float>::quiet_NaN());
-      result.dense.push_back(site);
+      dense.push_back(site);
     }
-  result.candidate_pixels = static_cast<int>(result.dense.size());
-  timing.Add("sites", watch.Lap(), result.dense.capacity() * sizeof(DenseSite));
+}
 
-  result.message = std::to_string(result.dense.size()) + " landable patch centres in a " +
-                   std::to_string(n) + "x" + std::to_string(n) + " grid";
-  if (options_.keep_layers) {
-    result.layers.push_back({"mean_z", NorthUp(mean_, n), false});
-    std::vector<float> std_dev(var_.size());
-    for (size_t c = 0; c < var_.size(); ++c) std_dev[c] = std::sqrt(var_[c]);
-    result.layers.push_back({"std_dev", NorthUp(std_dev, n), false});
-    result.layers.push_back({"points", NorthUp(count_, n), false});
-    result.layers.push_back({"land", NorthUp(land_, n), false});
-    result.layers.push_back({"can_land", NorthUp(hysteresis_, n), false});
-  }
-  return result;
+// display maps of the grid, north up
+void Px4Detector::KeepLayers(FrameResult& result) const {
+  result.layers.push_back({"mean_z", NorthUp(mean_, n_), false});
+  std::vector<float> std_dev(var_.size());
+  for (size_t c = 0; c < var_.size(); ++c) std_dev[c] = std::sqrt(var_[c]);
+  result.layers.push_back({"std_dev", NorthUp(std_dev, n_), false});
+  result.layers.push_back({"points", NorthUp(count_, n_), false});
+  result.layers.push_back({"land", NorthUp(land_, n_), false});
+  result.layers.push_back({"can_land", NorthUp(hysteresis_, n_), false});
 }
 
 }  // namespace lander::perception

@@ -36,7 +36,14 @@ class Px4Detector final : public Detector {
   int cells() const { return n_; }
 
  private:
+  void AnchorGrid(const Eigen::Vector3d& vehicle_p_W);
   void ShiftHistory(int dx, int dy);
+  int BinPointCloud(const FrameInput& input);
+  void FilterOverFrames();
+  void DecideLandable();
+  void ApplyHysteresis();
+  void FindLandablePatches(const FrameInput& input, std::vector<DenseSite>& dense) const;
+  void KeepLayers(FrameResult& result) const;
   size_t At(int i, int j) const { return static_cast<size_t>(i) * n_ + j; }
 
   Px4DetectorOptions options_;

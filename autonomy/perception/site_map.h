@@ -30,7 +30,7 @@ struct LandingSite {
   // survives when two clusters merge
   int id = 0;
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();         // where to land
-  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // mean of the members (paper eq. 7)
+  Eigen::Vector3d centroid_W = Eigen::Vector3d::Zero();  // mean of the members (paper eq. 8)
   bool snapped = false;  // p_W is a member, because the centroid was off the detected ground
   int members = 0;
   double mean_score = 0.0;

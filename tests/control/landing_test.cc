@@ -9,7 +9,7 @@
 #include "sim/simulator.h"
 #include "tests/control/segments.h"
 #include "tests/control/sim_harness.h"
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::control::testing {
 namespace {
@@ -130,11 +130,11 @@ TEST(Landing, PlanAroundAWallAndLandOnASlabWithinTwentyCentimetres) {
     <geom name="slab" type="box" size="1.5 1.5 0.3" pos="12 0 0.3" rgba=".6 .6 .6 1"/>
     <geom name="wall" type="box" size="0.5 6 2.5" pos="6 0 2.5" rgba=".5 .4 .4 1"/>)";
   // the planner's map of the same scene (the mapping module builds it from depth in flight)
-  const std::vector<planning::testing::Box> boxes = {{{-50, -50, -1}, {50, 50, 0}},
-                                                     {{10.5, -1.5, 0}, {13.5, 1.5, 0.6}},
-                                                     {{5.5, -6, 0}, {6.5, 6, 5}}};
-  const octomap::OcTree map = planning::testing::BuildScene(boxes, Eigen::Vector3d(-4, -10, -1),
-                                                            Eigen::Vector3d(18, 10, 10));
+  const std::vector<test_support::Box> boxes = {{{-50, -50, -1}, {50, 50, 0}},
+                                                {{10.5, -1.5, 0}, {13.5, 1.5, 0.6}},
+                                                {{5.5, -6, 0}, {6.5, 6, 5}}};
+  const octomap::OcTree map =
+      test_support::BuildScene(boxes, Eigen::Vector3d(-4, -10, -1), Eigen::Vector3d(18, 10, 10));
 
   sim::SimOptions options;
   options.start.p_W = Eigen::Vector3d(0, 0, 3);

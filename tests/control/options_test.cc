@@ -67,7 +67,7 @@ TEST(ControlOptions, ValidationNamesTheOffendingField) {
       PositionController controller(o);
       ADD_FAILURE() << "no exception for " << expected;
     } catch (const std::invalid_argument& e) {
-      EXPECT_EQ(std::string(e.what()), error);
+      EXPECT_EQ(std::string(e.what()), "ControllerOptions: " + error);
     }
   }
 }

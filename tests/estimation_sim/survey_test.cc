@@ -1,21 +1,97 @@
 // the estimator in the simulator: a 120 s lawn-mower survey at 0.5 m/s, 10 m above a rubble
 // world, with the stereo pair rendered at 20 Hz (as in the paper). the flight is flown and
 // rendered once; the estimator configurations replay its sensor messages.
+#include "tests/support/survey.h"
+
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdio>
 #include <optional>
+#include <vector>
 
 #include "autonomy/estimation/state_estimator.h"
+#include "autonomy/estimation/stereo_vo.h"
+#include "autonomy/mission/leg_path.h"
 #include "core/time_window.h"
-#include "tests/estimation_sim/survey_flight.h"
 
 namespace lander::estimation {
 namespace {
 
-using testing::SurveyEvent;
-using testing::SurveyFlight;
+struct SurveyOptions {
+  // m, side of the square world: the survey's view spans about 28 m x 28 m. the renderer draws
+  // every triangle of the ground's heightfield, so a smaller, coarser one renders faster (the
+  // preset's 0.1 m is 2.6x slower)
+  test_support::SurveyWorldSpec world{"collapsed_block", 5, 36.0, 0.2};
+  test_support::FlownSurveyOptions flight;  // 10 m up, 0.5 m/s (paper), 120 s
+  double leg_length = 16.0;                 // m, one lawn-mower leg along x_W
+  double leg_spacing = 4.0;                 // m between legs along y_W
+  StereoVoOptions vo;
+};
+
+// one recorded event, in the order the simulator produced them: what the estimator may see (imu,
+// baro, gps, vo results of the rendered frames), with ground truth beside it for scoring only
+struct SurveyEvent {
+  enum class Kind { kImu, kBaro, kGps, kVo } kind;
+  msgs::ImuSample imu;
+  msgs::BaroSample baro;
+  msgs::GpsFix gps;
+  VoResult vo;
+  double t = 0.0;                // s, sim time of the event
+  Eigen::Vector3d true_p_W;      // m, body origin (scoring only)
+  Eigen::Isometry3d true_T_W_C;  // the left camera's true pose (kVo only, scoring only)
+};
+
+// the flown survey, recorded once so that several estimator configurations replay it
+struct SurveyFlight : test_support::FlownSurvey {
+  std::vector<SurveyEvent> events;
+};
+
+// the lawn-mower corners at altitude from two spacings south of the launch point, more lanes than
+// the survey time needs; the first lane is entered above the launch point, and the route ends
+// where the last lane would begin
+std::vector<Eigen::Vector3d> Route(const SurveyOptions& o) {
+  const double half = 0.5 * o.leg_length, y0 = -2.0 * o.leg_spacing;
+  std::vector<Eigen::Vector3d> route = mission::LawnMowerCorners(
+      {-half, y0}, {half, y0 + 12 * o.leg_spacing}, o.flight.altitude, o.leg_spacing);
+  route.front().x() = 0.0;
+  route.pop_back();
+  return route;
+}
+
+// flies the survey with stereo vo on every rendered frame (throws on a bad world or options)
+SurveyFlight FlySurvey(const SurveyOptions& options) {
+  const worlds::World world = test_support::GenerateSurveyWorld(options.world);
+  test_support::FlownSurveyOptions flight_options = options.flight;
+  // ground-truth depth; the right view only when the vo searches it
+  flight_options.rig.right_view = options.vo.point_source == VoPointSource::kRowSearch;
+  StereoVo vo(options.vo);
+  SurveyFlight flight;
+  const sim::VehicleTruth* truth = nullptr;  // this step's
+  const auto record = [&](SurveyEvent::Kind kind) -> SurveyEvent& {
+    SurveyEvent& e = flight.events.emplace_back();
+    e.kind = kind;
+    e.t = truth->t;
+    e.true_p_W = truth->p_W;
+    return e;
+  };
+  static_cast<test_support::FlownSurvey&>(flight) = test_support::FlySurvey(
+      world.mjcf, Route(options), flight_options,
+      [&](const sim::StepEvents& events, const sim::VehicleTruth& step_truth) {
+        truth = &step_truth;
+        if (events.imu) record(SurveyEvent::Kind::kImu).imu = *events.imu;
+        if (events.baro) record(SurveyEvent::Kind::kBaro).baro = *events.baro;
+        if (events.gps) record(SurveyEvent::Kind::kGps).gps = *events.gps;
+      },
+      [&](const test_support::SurveyFrame& frame) {
+        if (!frame.rendered.status.ok()) return;
+        SurveyEvent& e = record(SurveyEvent::Kind::kVo);
+        e.vo = vo.Track(frame.rendered.frame);
+        e.true_T_W_C = frame.T_W_C;
+      });
+  return flight;
+}
 
 struct Replay {
   double rmse = 0.0;            // m, position error over the survey's frames
@@ -128,11 +204,11 @@ VoChain ChainVo(const SurveyFlight& flight) {
 }
 
 TEST(EstimationSim, LawnMowerSurveyOverRubble) {
-  const testing::SurveyOptions options;
-  const SurveyFlight flight = testing::FlySurvey(options);
+  const SurveyOptions options;
+  const SurveyFlight flight = FlySurvey(options);
   ASSERT_FALSE(flight.crashed);
   ASSERT_EQ(flight.render_failures, 0);
-  ASSERT_GT(flight.survey_end - flight.survey_start, options.survey_duration - 0.1);
+  ASSERT_GT(flight.survey_end - flight.survey_start, options.flight.survey_duration - 0.1);
   std::printf("  flight: %d frames, survey %.1f..%.1f s\n", flight.frames, flight.survey_start,
               flight.survey_end);
 

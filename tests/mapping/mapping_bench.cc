@@ -7,38 +7,28 @@
 
 #include "autonomy/mapping/occupancy_map.h"
 #include "autonomy/mapping/tsdf_map.h"
-#include "render/stereo_rig.h"
-#include "sim/vehicle_mjcf.h"
 #include "tests/render/test_scene.h"
-#include "worlds/generator.h"
-#include "worlds/world_spec.h"
+#include "tests/support/survey.h"
 
 namespace lander::mapping {
 namespace {
 
-struct BenchFrame {
-  cv::Mat depth, left;
-  Eigen::Isometry3d T_W_C;
-};
-
 struct BenchSurvey {
   msgs::CameraIntrinsics intrinsics;
-  std::vector<BenchFrame> frames;
+  std::vector<test_support::PosedFrame> frames;
 };
 
 const BenchSurvey& Frames() {
   static const BenchSurvey survey = [] {
-    worlds::WorldSpec spec = worlds::Preset("collapsed_block");
-    spec.seed = 5;
-    render::TestScene scene = render::MakeScene(worlds::Generate(spec).mjcf);
-    render::StereoRig rig(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
-    BenchSurvey s{rig.intrinsics(), {}};
-    for (int i = 0; i < 8; ++i) {
-      scene.PlaceLeftCamera(Eigen::Vector3d(-4.0 + 0.025 * i, 0.0, 10.0), 0.0);
-      const render::StereoRenderResult r = rig.Render(scene.data.get(), 0.0);
-      s.frames.push_back(
-          {r.frame.depth, r.frame.left, scene.SiteInWorld(sim::mjcf_names::kStereoLeft)});
-    }
+    render::TestScene scene =
+        render::MakeScene(test_support::GenerateSurveyWorld({"collapsed_block", 5}).mjcf);
+    std::vector<Eigen::Vector3d> positions;
+    for (int i = 0; i < 8; ++i) positions.emplace_back(-4.0 + 0.025 * i, 0.0, 10.0);
+    BenchSurvey s;
+    test_support::RenderPosedSurvey(scene, positions, {}, [&](const test_support::SurveyFrame& f) {
+      s.intrinsics = f.rendered.frame.intrinsics;
+      s.frames.push_back({f.rendered.frame.depth, f.rendered.frame.left, f.T_W_C});
+    });
     return s;
   }();
   return survey;
@@ -49,7 +39,7 @@ void BM_OctomapInsert(benchmark::State& state) {
   OccupancyMap map{OccupancyMapOptions{}};
   std::size_t i = 0, points = 0;
   for (auto _ : state) {
-    const BenchFrame& f = s.frames[i++ % s.frames.size()];
+    const test_support::PosedFrame& f = s.frames[i++ % s.frames.size()];
     points += map.Insert(f.depth, s.intrinsics, f.T_W_C);
   }
   state.counters["points"] = static_cast<double>(points) / state.iterations();
@@ -66,7 +56,7 @@ void BM_TsdfIntegrate(benchmark::State& state) {
   TsdfMap map{TsdfMapOptions{}};
   std::size_t i = 0;
   for (auto _ : state) {
-    const BenchFrame& f = s.frames[i++ % s.frames.size()];
+    const test_support::PosedFrame& f = s.frames[i++ % s.frames.size()];
     benchmark::DoNotOptimize(map.Integrate(f.depth, f.left, s.intrinsics, f.T_W_C));
   }
   state.counters["blocks"] = static_cast<double>(map.blocks());
@@ -81,7 +71,8 @@ BENCHMARK(BM_TsdfIntegrate)
 void BM_TsdfExtractMesh(benchmark::State& state) {
   const BenchSurvey& s = Frames();
   TsdfMap map{TsdfMapOptions{}};
-  for (const BenchFrame& f : s.frames) map.Integrate(f.depth, f.left, s.intrinsics, f.T_W_C);
+  for (const test_support::PosedFrame& f : s.frames)
+    map.Integrate(f.depth, f.left, s.intrinsics, f.T_W_C);
   std::size_t vertices = 0;
   for (auto _ : state) vertices = map.ExtractMesh().vertices_W.size();
   state.counters["vertices"] = static_cast<double>(vertices);

@@ -7,17 +7,18 @@
 #include <filesystem>
 #include <limits>
 
+#include "tests/support/ray_caster.h"
+
 namespace lander::mapping {
 namespace {
 
 // an analytic scene: the ground plane z = 0 and a solid box (m). its faces lie inside leaves,
 // not on leaf boundaries, so "a leaf inside the solid" is unambiguous at 0.5 m
-constexpr double kBoxMin[3] = {2.1, -0.9, 0.0};
-constexpr double kBoxMax[3] = {3.9, 0.9, 1.8};
+const test_support::Box kBox{{2.1, -0.9, 0.0}, {3.9, 0.9, 1.8}};
 
 bool InsideBox(const Eigen::Vector3d& p, double margin = 0.0) {
   for (int i = 0; i < 3; ++i) {
-    if (p[i] < kBoxMin[i] + margin || p[i] > kBoxMax[i] - margin) return false;
+    if (p[i] < kBox.min[i] + margin || p[i] > kBox.max[i] - margin) return false;
   }
   return true;
 }
@@ -25,21 +26,8 @@ bool InsideBox(const Eigen::Vector3d& p, double margin = 0.0) {
 // distance from p to the scene's surface (ground or box faces), for points outside the box
 double DistanceToSurface(const Eigen::Vector3d& p) {
   Eigen::Vector3d q;
-  for (int i = 0; i < 3; ++i) q[i] = std::clamp(p[i], kBoxMin[i], kBoxMax[i]);
+  for (int i = 0; i < 3; ++i) q[i] = std::clamp(p[i], kBox.min[i], kBox.max[i]);
   return std::min(std::abs(p.z()), (p - q).norm());
-}
-
-// first hit of a ray with the scene (slab test for the box), or +inf
-double Cast(const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
-  double best = d.z() < 0 ? -o.z() / d.z() : std::numeric_limits<double>::infinity();
-  double t0 = 0.0, t1 = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < 3; ++i) {
-    const double a = (kBoxMin[i] - o[i]) / d[i], b = (kBoxMax[i] - o[i]) / d[i];
-    t0 = std::max(t0, std::min(a, b));
-    t1 = std::min(t1, std::max(a, b));
-  }
-  if (t0 <= t1) best = std::min(best, t0);
-  return best;
 }
 
 msgs::CameraIntrinsics Intrinsics() {
@@ -64,25 +52,15 @@ Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
   return T;
 }
 
-cv::Mat RenderDepth(const msgs::CameraIntrinsics& K, const Eigen::Isometry3d& T_W_C) {
-  cv::Mat depth(K.height, K.width, CV_32F);
-  for (int v = 0; v < K.height; ++v) {
-    for (int u = 0; u < K.width; ++u) {
-      const Eigen::Vector3d ray_C((u - K.cx) / K.fx, (v - K.cy) / K.fy, 1.0);
-      const double t = Cast(T_W_C.translation(), T_W_C.linear() * ray_C);
-      depth.at<float>(v, u) = std::isfinite(t) ? static_cast<float>(t) : NAN;  // planar: ray z is 1
-    }
-  }
-  return depth;
-}
-
 OccupancyMap Survey() {
   OccupancyMap map{OccupancyMapOptions{}};
   const msgs::CameraIntrinsics K = Intrinsics();
+  test_support::Scene scene = test_support::Ground();
+  scene.boxes.push_back(kBox);
   for (double x = -2.0; x <= 8.0; x += 2.0) {
     for (double y = -4.0; y <= 4.0; y += 2.0) {
       const Eigen::Isometry3d T = DownwardCamera({x, y, 8.0});
-      map.Insert(RenderDepth(K, T), K, T);
+      map.Insert(test_support::RenderDepth(scene, K, T), K, T);
     }
   }
   return map;

@@ -1,6 +1,8 @@
 // mapping on a rendered known world: a lawn-mower survey 10 m over the collapsed_block preset,
 // ground-truth depth from the stereo rig at the true camera poses, into the TSDF mesh and the
 // OctoMap; both are checked against the world's ground-truth surface.
+#include "tests/support/survey.h"
+
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
@@ -16,26 +18,18 @@
 #include "autonomy/mapping/mesh_writer.h"
 #include "autonomy/mapping/occupancy_map.h"
 #include "autonomy/mapping/tsdf_map.h"
-#include "render/stereo_rig.h"
-#include "sim/vehicle_mjcf.h"
 #include "tests/render/test_scene.h"
-#include "worlds/generator.h"
+#include "tests/support/lawn_mower.h"
 #include "worlds/ground_truth.h"
-#include "worlds/world_spec.h"
 
 namespace lander::mapping {
 namespace {
 
 constexpr double kAltitude = 10.0;  // m above the ground (the paper's survey)
 
-struct SurveyFrame {
-  cv::Mat depth, left;
-  Eigen::Isometry3d T_W_C;
-};
-
 struct Survey {
   msgs::CameraIntrinsics intrinsics;
-  std::vector<SurveyFrame> frames;
+  std::vector<test_support::PosedFrame> frames;
   worlds::GroundTruth truth;
   render::TestScene scene;  // the world's geoms, for what is inside a solid
 };
@@ -43,30 +37,21 @@ struct Survey {
 // renders the survey once per test process
 const Survey& TheSurvey() {
   static const Survey survey = [] {
-    worlds::WorldSpec spec = worlds::Preset("collapsed_block");
-    spec.seed = 5;
-    const worlds::World world = worlds::Generate(spec);
+    const worlds::World world = test_support::GenerateSurveyWorld({"collapsed_block", 5});
     render::TestScene scene = render::MakeScene(world.mjcf);
-    render::StereoRig rig(scene.model.get(), scene.camera, render::StereoRigOptions{}, 1);
     // a 640x480, 60 deg camera 10 m up sees 11.5 m along x and 15.4 m along y (image rows run
-    // along x at yaw 0): lines 6 m apart in y, frames 5 m apart along x, every other line flown
+    // along x at yaw 0): lanes 6 m apart in y, frames 5 m apart along x, every other lane flown
     // back (lawn-mower). the ground truth covers all of it: x within 13.3 m, y within 13.7 m
-    std::vector<Eigen::Vector2d> xy;
-    for (int line = 0; line < 3; ++line) {
-      for (int k = 0; k < 4; ++k) {
-        const int i = line % 2 == 0 ? k : 3 - k;
-        xy.emplace_back(-7.5 + 5.0 * i, -6.0 + 6.0 * line);
-      }
-    }
-    std::vector<SurveyFrame> frames;
-    for (const Eigen::Vector2d& p : xy) {
-      scene.PlaceLeftCamera(Eigen::Vector3d(p.x(), p.y(), kAltitude), 0.0);
-      const render::StereoRenderResult r = rig.Render(scene.data.get(), 0.0);
-      EXPECT_TRUE(r.status.ok()) << r.status.message;
-      frames.push_back(
-          {r.frame.depth, r.frame.left, scene.SiteInWorld(sim::mjcf_names::kStereoLeft)});
-    }
-    const msgs::CameraIntrinsics intrinsics = rig.intrinsics();
+    const std::vector<Eigen::Vector3d> positions = test_support::LawnMowerFrames(
+        Eigen::AlignedBox2d(Eigen::Vector2d(-7.5, -6.0), Eigen::Vector2d(7.5, 6.0)), 5.0, 6.0,
+        kAltitude);
+    msgs::CameraIntrinsics intrinsics;
+    std::vector<test_support::PosedFrame> frames;
+    test_support::RenderPosedSurvey(scene, positions, {}, [&](const test_support::SurveyFrame& f) {
+      EXPECT_TRUE(f.rendered.status.ok()) << f.rendered.status.message;
+      intrinsics = f.rendered.frame.intrinsics;
+      frames.push_back({f.rendered.frame.depth, f.rendered.frame.left, f.T_W_C});
+    });
     return Survey{intrinsics, std::move(frames),
                   worlds::GroundTruth::FromWorld(world.mjcf,
                                                  Eigen::AlignedBox2d(Eigen::Vector2d(-14.5, -14.5),
@@ -172,7 +157,7 @@ double Quantile(std::vector<double> v, double q) {
 TEST(SurveyMapping, TsdfMeshLiesOnTheTrueSurfaceAndExports) {
   const Survey& s = TheSurvey();
   TsdfMap map{TsdfMapOptions{}};
-  for (const SurveyFrame& f : s.frames) {
+  for (const test_support::PosedFrame& f : s.frames) {
     const TsdfIntegrateResult r = map.Integrate(f.depth, f.left, s.intrinsics, f.T_W_C);
     ASSERT_TRUE(r.ok()) << r.message;
   }
@@ -210,7 +195,7 @@ TEST(SurveyMapping, TsdfMeshLiesOnTheTrueSurfaceAndExports) {
 TEST(SurveyMapping, OctomapOccupiesTheSurfaceFreesNothingInsideAndReReads) {
   const Survey& s = TheSurvey();
   OccupancyMap map{OccupancyMapOptions{}};
-  for (const SurveyFrame& f : s.frames) map.Insert(f.depth, s.intrinsics, f.T_W_C);
+  for (const test_support::PosedFrame& f : s.frames) map.Insert(f.depth, s.intrinsics, f.T_W_C);
   const double r = map.options().resolution;
   int occupied = 0, near_surface = 0, free_cells = 0, free_inside = 0;
   for (auto it = map.tree().begin_leafs(); it != map.tree().end_leafs(); ++it) {

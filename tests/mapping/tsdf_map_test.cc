@@ -15,10 +15,18 @@
 #include <vector>
 
 #include "autonomy/mapping/mesh_writer.h"
-#include "tests/mapping/analytic_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/ray_caster.h"
 
 namespace lander::mapping {
 namespace {
+
+using test_support::Box;
+using test_support::Ground;
+using test_support::Image;
+using test_support::LookAt;
+using test_support::Render;
+using test_support::Scene;
 
 double Median(std::vector<double> v) {
   if (v.empty()) return 1e300;
@@ -26,18 +34,18 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-double MedianDistance(const TriangleMesh& mesh, const AnalyticScene& scene) {
+double MedianDistance(const TriangleMesh& mesh, const Scene& scene) {
   std::vector<double> d;
   for (const Eigen::Vector3d& p : mesh.vertices_W) d.push_back(scene.Distance(p));
   return Median(d);
 }
 
-TsdfMap Fuse(const AnalyticScene& scene, const std::vector<Eigen::Isometry3d>& poses,
+TsdfMap Fuse(const Scene& scene, const std::vector<Eigen::Isometry3d>& poses,
              const TsdfMapOptions& options = {}) {
   const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   TsdfMap map(options);
   for (const Eigen::Isometry3d& T_W_C : poses) {
-    const Frame f = Render(scene, K, T_W_C);
+    const Image f = Render(scene, K, T_W_C);
     const TsdfIntegrateResult r = map.Integrate(f.depth, f.left, K, T_W_C);
     EXPECT_TRUE(r.ok()) << r.message;
     EXPECT_GT(r.valid_pixels, 0);
@@ -45,7 +53,7 @@ TsdfMap Fuse(const AnalyticScene& scene, const std::vector<Eigen::Isometry3d>& p
   return map;
 }
 
-// a short lawn-mower pass 6 m over the scene, looking down, and two oblique views
+// a 4 x 3 grid of downward views 6 m over the scene, and two oblique views
 std::vector<Eigen::Isometry3d> Survey(bool oblique = true) {
   std::vector<Eigen::Isometry3d> poses;
   for (double x = -3.0; x <= 3.0; x += 2.0) {
@@ -85,7 +93,7 @@ TEST(TsdfMap, DefaultOptionsAreValidAndBadOnesNamed) {
 }
 
 TEST(TsdfMap, PlaneMeshLiesOnThePlaneFacesUpAndTakesItsColours) {
-  AnalyticScene scene;
+  Scene scene = Ground();
   const TsdfMap map = Fuse(scene, Survey());
   const TriangleMesh mesh = map.ExtractMesh();
   ASSERT_GT(mesh.triangles.size(), 1000u);
@@ -125,8 +133,8 @@ TEST(TsdfMap, PlaneMeshLiesOnThePlaneFacesUpAndTakesItsColours) {
 }
 
 TEST(TsdfMap, BoxOnTheGroundIsMeshedOnItsFaces) {
-  AnalyticScene scene;
-  scene.boxes.emplace_back(Eigen::Vector3d(-1.05, -0.85, 0.0), Eigen::Vector3d(0.95, 1.15, 1.5));
+  Scene scene = Ground();
+  scene.boxes.push_back({{-1.05, -0.85, 0.0}, {0.95, 1.15, 1.5}});
   const TsdfMap map = Fuse(scene, Survey());
   const TriangleMesh mesh = map.ExtractMesh();
   std::vector<double> on_box;
@@ -138,9 +146,9 @@ TEST(TsdfMap, BoxOnTheGroundIsMeshedOnItsFaces) {
     // the colour of the top face, seen face-on. (the sides, seen at grazing angles from above,
     // take some ground colour: a projective tsdf colours the free voxels in front of a surface
     // with what the ray behind them hit)
-    const Eigen::AlignedBox3d& b = scene.boxes[0];
-    if (p.z() > 1.4 && p.x() > b.min().x() + 0.15 && p.x() < b.max().x() - 0.15 &&
-        p.y() > b.min().y() + 0.15 && p.y() < b.max().y() - 0.15) {
+    const Box& b = scene.boxes[0];
+    if (p.z() > 1.4 && p.x() > b.min.x() + 0.15 && p.x() < b.max.x() - 0.15 &&
+        p.y() > b.min.y() + 0.15 && p.y() < b.max.y() - 0.15) {
       ++top;
       top_blue += (mesh.colours[i] - Eigen::Vector3f(0, 0, 1)).norm() < 0.02;
     }
@@ -160,10 +168,9 @@ TEST(TsdfMap, BoxOnTheGroundIsMeshedOnItsFaces) {
 }
 
 TEST(TsdfMap, SphereSeenFromAllSidesIsMeshedOnItsSurfaceWithNormalsOutward) {
-  AnalyticScene scene;
-  scene.ground = false;
+  Scene scene;  // no ground
   const Eigen::Vector3d c(0.3, -0.2, 2.0);
-  scene.spheres.emplace_back(c.x(), c.y(), c.z(), 1.2);
+  scene.spheres.push_back({c, 1.2});
   std::vector<Eigen::Isometry3d> poses;
   for (int i = 0; i < 8; ++i) {
     const double a = i * M_PI / 4.0;
@@ -188,8 +195,8 @@ TEST(TsdfMap, SphereSeenFromAllSidesIsMeshedOnItsSurfaceWithNormalsOutward) {
 }
 
 TEST(TsdfMap, SameFramesGiveTheSameMeshWithAnyThreadCount) {
-  AnalyticScene scene;
-  scene.boxes.emplace_back(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1));
+  Scene scene = Ground();
+  scene.boxes.push_back({{-1, -1, 0}, {1, 1, 1}});
   const TriangleMesh a = Fuse(scene, Survey(false)).ExtractMesh();
   const TriangleMesh b = Fuse(scene, Survey(false)).ExtractMesh();
   ASSERT_EQ(a.vertices_W.size(), b.vertices_W.size());
@@ -207,10 +214,10 @@ TEST(TsdfMap, SameFramesGiveTheSameMeshWithAnyThreadCount) {
 }
 
 TEST(TsdfMap, DepthOutsideTheRangeAndInvalidInputAreNotFused) {
-  AnalyticScene scene;
+  Scene scene = Ground();
   const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   const Eigen::Isometry3d T = LookAt({0, 0, 6}, {0, 0, 0});
-  const Frame f = Render(scene, K, T);
+  const Image f = Render(scene, K, T);
   TsdfMapOptions near;
   near.max_range = 5.0;  // the ground is 6 m away
   TsdfMap map(near);
@@ -235,10 +242,10 @@ TEST(TsdfMap, DepthOutsideTheRangeAndInvalidInputAreNotFused) {
 }
 
 TEST(TsdfMap, GreyImagesColourTheMeshGrey) {
-  AnalyticScene scene;
+  Scene scene = Ground();
   const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(160, 120, 60.0);
   const Eigen::Isometry3d T = LookAt({0, 0, 6}, {0, 0, 0});
-  const Frame f = Render(scene, K, T);
+  const Image f = Render(scene, K, T);
   TsdfMap map{TsdfMapOptions{}};
   ASSERT_TRUE(
       map.Integrate(f.depth, cv::Mat(K.height, K.width, CV_8UC1, cv::Scalar(51)), K, T).ok());
@@ -254,8 +261,8 @@ TEST(TsdfMap, GreyImagesColourTheMeshGrey) {
 class MeshFiles : public ::testing::Test {
  protected:
   void SetUp() override {
-    AnalyticScene scene;
-    scene.boxes.emplace_back(Eigen::Vector3d(-1, -1, 0), Eigen::Vector3d(1, 1, 1));
+    Scene scene = Ground();
+    scene.boxes.push_back({{-1, -1, 0}, {1, 1, 1}});
     mesh_ = Fuse(scene, Survey()).ExtractMesh();
     dir_ = std::filesystem::path(::testing::TempDir()) / "lander_mesh_files";
     std::filesystem::create_directories(dir_);

@@ -9,14 +9,14 @@ lander_add_test(montecarlo_test LABEL montecarlo
     batch_options_test.cc
     batch_test.cc
     statistics_test.cc
-  DEPS lander::montecarlo)
+  DEPS lander::montecarlo lander::test_support)
 target_compile_definitions(montecarlo_test PRIVATE FAKE_EPISODE="$<TARGET_FILE:mc_fake_episode>")
 add_dependencies(montecarlo_test mc_fake_episode)
 
 # the same with the real `lander run` on a tiny scenario of our own
 lander_add_test(montecarlo_acceptance_test LABEL montecarlo
   SOURCES mc_acceptance_test.cc
-  DEPS lander::montecarlo opencv_imgcodecs opencv_imgproc)
+  DEPS lander::montecarlo lander::test_support opencv_imgcodecs opencv_imgproc)
 target_compile_definitions(montecarlo_acceptance_test PRIVATE
   LANDER_BIN="$<TARGET_FILE:lander>"
   TINY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/tiny.yaml"

@@ -12,17 +12,17 @@
 #include "app/montecarlo/episode_record.h"
 #include "app/montecarlo/results_log.h"
 #include "app/montecarlo/statistics.h"
+#include "tests/support/mc_files.h"
 
 namespace lander::montecarlo {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::Records;
+using test_support::SummaryWithoutTiming;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "lander_mc_batch_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test_support::FreshDir("lander_mc_batch_test", name);
 }
 
 std::string WriteFakeScenario(const fs::path& dir, const nlohmann::json& config) {
@@ -41,32 +41,6 @@ BatchOptions Options(const std::string& scenario, const fs::path& out, int runs,
   o.timeout_s = 30.0;
   o.episode_command = FAKE_EPISODE;
   return o;
-}
-
-std::vector<nlohmann::json> Records(const fs::path& out) {
-  const LoadedResults loaded = LoadResults(out / "results.jsonl");
-  EXPECT_EQ(loaded.error, "");
-  EXPECT_FALSE(loaded.truncated_tail);
-  return loaded.records;
-}
-
-std::vector<nlohmann::json> WithoutTimings(std::vector<nlohmann::json> records) {
-  for (nlohmann::json& r : records) r = WithoutTiming(r);
-  return records;
-}
-
-nlohmann::json SummaryWithoutTiming(const fs::path& out) {
-  std::ifstream in(out / "summary.json");
-  nlohmann::json summary = nlohmann::json::parse(in);
-  summary.erase("timing");
-  return summary;
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 TEST(Batch, CrashAndHangAreRecordedAsErrorsAndTheBatchCompletes) {
@@ -106,11 +80,12 @@ TEST(Batch, ResultsDoNotDependOnJobs) {
   ASSERT_EQ(RunBatch(Options(scenario, dir / "j3", 9, 3), nullptr), 0);
   const std::vector<nlohmann::json> a = Records(dir / "j1"), b = Records(dir / "j3");
   ASSERT_EQ(a.size(), 9u);
-  EXPECT_EQ(WithoutTimings(a), WithoutTimings(b));
+  EXPECT_EQ(test_support::WithoutTimings(a), test_support::WithoutTimings(b));
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i]["seed"], 10 + i);  // sorted by seed
   EXPECT_EQ(SummaryWithoutTiming(dir / "j1"), SummaryWithoutTiming(dir / "j3"));
   // the plots are a function of the records alone
-  EXPECT_EQ(ReadText(dir / "j1" / "slope_hist.png"), ReadText(dir / "j3" / "slope_hist.png"));
+  EXPECT_EQ(test_support::ReadText(dir / "j1" / "slope_hist.png"),
+            test_support::ReadText(dir / "j3" / "slope_hist.png"));
 }
 
 TEST(Batch, ResumeRunsOnlyTheMissingSeeds) {
@@ -129,7 +104,8 @@ TEST(Batch, ResumeRunsOnlyTheMissingSeeds) {
   ASSERT_EQ(RunBatch(part, nullptr), 0);
   const std::vector<nlohmann::json> resumed = Records(dir / "part");
   ASSERT_EQ(resumed.size(), 8u);
-  EXPECT_EQ(WithoutTimings(resumed), WithoutTimings(Records(dir / "whole")));
+  EXPECT_EQ(test_support::WithoutTimings(resumed),
+            test_support::WithoutTimings(Records(dir / "whole")));
   // the recorded four were not run again: their own timing is unchanged
   for (size_t i = 0; i < first.size(); ++i) EXPECT_EQ(resumed[i], first[i]);
   EXPECT_EQ(SummaryWithoutTiming(dir / "part"), SummaryWithoutTiming(dir / "whole"));
@@ -170,7 +146,8 @@ TEST(Batch, ShardsMergeIntoTheUnshardedBatch) {
   ASSERT_EQ(MergeBatches(shards, (dir / "merged").string(), nullptr), 0);
   const std::vector<nlohmann::json> merged = Records(dir / "merged");
   ASSERT_EQ(merged.size(), 20u);
-  EXPECT_EQ(WithoutTimings(merged), WithoutTimings(Records(dir / "whole")));
+  EXPECT_EQ(test_support::WithoutTimings(merged),
+            test_support::WithoutTimings(Records(dir / "whole")));
   EXPECT_EQ(SummaryWithoutTiming(dir / "merged"), SummaryWithoutTiming(dir / "whole"));
   // merging the same shard twice is harmless; a shard of another batch is refused
   EXPECT_EQ(MergeBatches({shards[0], shards[0]}, (dir / "twice").string(), nullptr), 0);
@@ -232,7 +209,7 @@ TEST(Batch, WritesPlotsAndASelfContainedReport) {
     cv::meanStdDev(image, mean, stddev);
     EXPECT_GT(stddev[0], 10.0) << png << " is blank";
   }
-  const std::string html = ReadText(dir / "out" / "report.html");
+  const std::string html = test_support::ReadText(dir / "out" / "report.html");
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("href="), std::string::npos);  // nothing fetched, nothing linked
@@ -242,7 +219,7 @@ TEST(Batch, WritesPlotsAndASelfContainedReport) {
     ++images;
   EXPECT_EQ(images, 4u);
   EXPECT_NE(html.find("Sweep of wind"), std::string::npos);
-  const std::string md = ReadText(dir / "out" / "summary.md");
+  const std::string md = test_support::ReadText(dir / "out" / "summary.md");
   EXPECT_NE(md.find("| wind=4 |"), std::string::npos);
 }
 

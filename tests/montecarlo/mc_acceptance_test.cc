@@ -22,20 +22,23 @@
 
 #include "app/montecarlo/episode_record.h"
 #include "app/montecarlo/results_log.h"
+#include "tests/support/mc_files.h"
 
 namespace lander::montecarlo {
 namespace {
 
 namespace fs = std::filesystem;
+using test_support::ReadText;
+using test_support::Records;
+using test_support::SummaryWithoutTiming;
+using test_support::Tail;
+using test_support::WithoutTimings;
 
 const std::string kLander = LANDER_BIN;
 const std::string kScenario = TINY_SCENARIO;
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "lander_mc_acceptance" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return test_support::FreshDir("lander_mc_acceptance", name);
 }
 
 // starts args[0] with args, output to log; returns the pid
@@ -59,13 +62,6 @@ int Wait(pid_t pid) {
   int status = 0;
   ::waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
 }
 
 // runs a command to its end; on failure the test shows its output
@@ -95,25 +91,6 @@ std::vector<std::string> Mc(const fs::path& out, int runs, int jobs,
   return args;
 }
 
-std::vector<nlohmann::json> Records(const fs::path& out) {
-  const LoadedResults loaded = LoadResults(out / "results.jsonl");
-  EXPECT_EQ(loaded.error, "");
-  return loaded.records;
-}
-
-std::vector<nlohmann::json> WithoutTimings(std::vector<nlohmann::json> records) {
-  for (nlohmann::json& r : records) r = WithoutTiming(r);
-  return records;
-}
-
-nlohmann::json SummaryWithoutTiming(const fs::path& out) {
-  std::ifstream in(out / "summary.json");
-  EXPECT_TRUE(in) << out;
-  nlohmann::json summary = nlohmann::json::parse(in, nullptr, false);
-  summary.erase("timing");
-  return summary;
-}
-
 size_t Lines(const fs::path& path) {
   const std::string text = ReadText(path);
   return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
@@ -141,7 +118,7 @@ TEST(McAcceptance, CrashingAndHangingEpisodesAreErrorsAndTheBatchCompletes) {
                          "debug.at=0.5", "--timeout", TINY_TIMEOUT_S}),
                      dir / "log.txt"),
             0);
-  const std::vector<nlohmann::json> records = Records(dir / "out");
+  const std::vector<nlohmann::json> records = Records(dir / "out", Tail::kMayBeCut);
   ASSERT_EQ(records.size(), 4u);
   for (const nlohmann::json& r : records) {
     const bool faulty = r["seed"] == 1;
@@ -190,7 +167,8 @@ TEST(McAcceptance, ABatchKilledHalfwayAndResumedEqualsAnUninterruptedOne) {
             std::string::npos)
       << ReadText(dir / "resume.log");
   EXPECT_EQ(SummaryWithoutTiming(cut), SummaryWithoutTiming(dir / "whole"));
-  EXPECT_EQ(WithoutTimings(Records(cut)), WithoutTimings(Records(dir / "whole")));
+  EXPECT_EQ(WithoutTimings(Records(cut, Tail::kMayBeCut)),
+            WithoutTimings(Records(dir / "whole", Tail::kMayBeCut)));
 }
 
 TEST(McAcceptance, FourShardsThroughGnuParallelMergeIntoOneRunWhateverTheJobs) {
@@ -216,8 +194,8 @@ TEST(McAcceptance, FourShardsThroughGnuParallelMergeIntoOneRunWhateverTheJobs) {
   ASSERT_EQ(RunToEnd(merge, dir / "merge.log"), 0);
 
   // episode for episode, every field but timing
-  const std::vector<nlohmann::json> whole = Records(dir / "whole"),
-                                    merged = Records(dir / "merged");
+  const std::vector<nlohmann::json> whole = Records(dir / "whole", Tail::kMayBeCut),
+                                    merged = Records(dir / "merged", Tail::kMayBeCut);
   ASSERT_EQ(merged.size(), static_cast<size_t>(kRuns));
   EXPECT_EQ(WithoutTimings(merged), WithoutTimings(whole));
   EXPECT_EQ(SummaryWithoutTiming(dir / "merged"), SummaryWithoutTiming(dir / "whole"));

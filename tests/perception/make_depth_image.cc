@@ -10,7 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <string>
 
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/ray_caster.h"
 
 int main(int argc, char** argv) {
   if (argc != 3) {
@@ -18,9 +19,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   setenv("OPENCV_IO_ENABLE_OPENEXR", "1", 0);
-  namespace t = lander::perception::testing;
+  namespace t = lander::test_support;
   const std::string kind = argv[1];
-  const auto k = lander::msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);  // fx = fy = 207.85, cx = 159.5, cy = 119.5
+  const auto k = lander::msgs::CameraIntrinsics::FromFovy(
+      320, 240, 60.0);  // fx = fy = 207.85, cx = 159.5, cy = 119.5
   t::Scene scene{{t::Plane{}}, {t::Box{{1.0, 0.5, 0.0}, {1.5, 1.0, 0.5}}}, {}};
   const cv::Mat metres = t::RenderDepth(scene, k, t::LookingDown({0, 0, 10}));
   cv::Mat image;
@@ -37,7 +39,8 @@ int main(int argc, char** argv) {
     world.boxes = {{{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}},
                    {{2.0, 2.0, 0.0}, {2.5, 2.5, 0.5}},
                    {{-1.0, 3.0, 0.0}, {-0.2, 3.6, 0.8}}};
-    image = t::RenderDepth(world, lander::msgs::CameraIntrinsics::FromFovy(640, 480, 60.0), t::LookingDown({0, 0, 10}, 3.0));
+    image = t::RenderDepth(world, lander::msgs::CameraIntrinsics::FromFovy(640, 480, 60.0),
+                           t::LookingDown({0, 0, 10}, 3.0));
   } else if (kind == "rgb") {
     image = cv::Mat(240, 320, CV_8UC3, cv::Scalar(100, 50, 20));
   } else {

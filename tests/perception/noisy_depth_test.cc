@@ -11,17 +11,21 @@
 
 #include "autonomy/perception/paper_detector.h"
 #include "autonomy/perception/surface_scale.h"
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/detector_frame.h"
+#include "tests/support/ray_caster.h"
+#include "tests/support/stereo_noise.h"
 
 namespace lander::perception {
 namespace {
 
-using testing::Box;
-using testing::LookingDown;
-using testing::Plane;
-using testing::RenderDepth;
-using testing::Scene;
-using testing::TiltedPlane;
+using test_support::Box;
+using test_support::LookingDown;
+using test_support::Plane;
+using test_support::RenderDepth;
+using test_support::Scene;
+using test_support::TiltedPlane;
+using test_support::WithLayers;
 
 constexpr double kFootprint = 0.5;  // m
 constexpr double kBaseline = 0.12;  // m, the simulator's rig (a ZED's)
@@ -30,20 +34,9 @@ constexpr double kDisparitySigma = 0.1;
 
 FrameInput NoisyFrame(const Scene& scene, const msgs::CameraIntrinsics& k,
                       const Eigen::Isometry3d& T_W_C, uint32_t seed = 1) {
-  FrameInput in;
-  in.depth = RenderDepth(scene, k, T_W_C);
-  testing::AddStereoNoise(in.depth, k.fx, kBaseline, kDisparitySigma, seed);
-  in.intrinsics = k;
-  in.T_W_C = T_W_C;
-  in.vehicle_p_W = T_W_C.translation();
-  in.footprint_radius = kFootprint;
+  FrameInput in = test_support::SceneFrame(scene, k, T_W_C, kFootprint);
+  test_support::AddStereoNoise(in.depth, k.fx, kBaseline, kDisparitySigma, seed);
   return in;
-}
-
-PaperDetectorOptions WithLayers() {
-  PaperDetectorOptions o;
-  o.keep_layers = true;
-  return o;
 }
 
 TEST(NoisyDepth, AFiveDegreePlaneIsSafeAndItsSlopeIsMeasured) {
@@ -103,7 +96,7 @@ TEST(NoisyDepth, AThirtyCentimetreStepIsAnEdgeNoFootprintCrosses) {
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u) {
       if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-      const Eigen::Vector3d p = testing::PixelToWorld(k, T_W_C, u, v, exact.at<float>(v, u));
+      const Eigen::Vector3d p = test_support::PixelToWorld(k, T_W_C, u, v, exact.at<float>(v, u));
       (p.x() < 0.0 ? low : high)++;
       closest = std::min(closest, std::abs(p.x()));
     }
@@ -132,32 +125,23 @@ TEST(NoisyDepth, HolesNeverBecomeSitesAndKeepAFootprintAway) {
   ASSERT_GT(r.smoothing_box, 1);
   ASSERT_GT(r.candidate_pixels, 0);
 
-  cv::Mat valid(in.depth.size(), CV_8U), to_hole;
+  cv::Mat valid(in.depth.size(), CV_8U);
   for (int v = 0; v < k.height; ++v)
     for (int u = 0; u < k.width; ++u)
       valid.at<uint8_t>(v, u) = std::isnan(in.depth.at<float>(v, u)) ? 0 : 255;
-  cv::distanceTransform(valid, to_hole, cv::DIST_L2, cv::DIST_MASK_PRECISE);
   const float radius_px = static_cast<float>(k.fx * kFootprint / 10.0);
-  for (int v = 0; v < k.height; ++v)
-    for (int u = 0; u < k.width; ++u) {
-      if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-      ASSERT_TRUE(valid.at<uint8_t>(v, u)) << u << "," << v;
-      ASSERT_GE(to_hole.at<float>(v, u), radius_px - 1.0f) << u << "," << v;
-    }
+  ASSERT_NO_FATAL_FAILURE(
+      test_support::ExpectCandidatesClearOfHoles(r.candidate_mask, valid, radius_px));
 }
 
 TEST(NoisyDepth, OnExactDepthTheDetectorIsUnchanged) {
   const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
   Scene world;
   world.planes.push_back(Plane{});
-  world.columns = testing::RandomColumns({-7.5, -5.5}, 30, 55, 0.2, 0.6, 11);
+  world.columns = test_support::RandomColumns({-7.5, -5.5}, 30, 55, 0.2, 0.6, 11);
   world.boxes.push_back({{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}});
   world.boxes.push_back({{2.0, 2.0, 0.0}, {2.5, 2.5, 0.5}});
-  FrameInput in;
-  in.intrinsics = k;
-  in.T_W_C = LookingDown({0.0, 0.0, 10.0}, 3.0);
-  in.depth = RenderDepth(world, k, in.T_W_C);
-  in.vehicle_p_W = in.T_W_C.translation();
+  const FrameInput in = test_support::SceneFrame(world, k, LookingDown({0.0, 0.0, 10.0}, 3.0));
   PaperDetectorOptions off = WithLayers();
   off.max_slope_noise_deg = 0.0;  // eq. 3-4 on the raw depth, always
   PaperDetector adaptive(WithLayers()), raw(off);

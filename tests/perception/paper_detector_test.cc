@@ -6,35 +6,25 @@
 #include <opencv2/imgproc.hpp>
 
 #include "autonomy/perception/site_pipeline.h"
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/detector_frame.h"
+#include "tests/support/ray_caster.h"
 
 namespace lander::perception {
 namespace {
 
-using testing::Box;
-using testing::LookingDown;
-using testing::Plane;
-using testing::RenderDepth;
-using testing::Scene;
-using testing::TiltedPlane;
+using test_support::Box;
+using test_support::LookingDown;
+using test_support::Plane;
+using test_support::Scene;
+using test_support::TiltedPlane;
+using test_support::WithLayers;
 
 constexpr double kFootprint = 0.5;  // m
 
 FrameInput Frame(const Scene& scene, const msgs::CameraIntrinsics& k,
                  const Eigen::Isometry3d& T_W_C) {
-  FrameInput in;
-  in.depth = RenderDepth(scene, k, T_W_C);
-  in.intrinsics = k;
-  in.T_W_C = T_W_C;
-  in.vehicle_p_W = T_W_C.translation();
-  in.footprint_radius = kFootprint;
-  return in;
-}
-
-PaperDetectorOptions WithLayers() {
-  PaperDetectorOptions o;
-  o.keep_layers = true;
-  return o;
+  return test_support::SceneFrame(scene, k, T_W_C, kFootprint);
 }
 
 // distance in px from pixel (u, v) to the first pixel outside the image
@@ -125,7 +115,8 @@ TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
     for (int v = 0; v < k.height; ++v)
       for (int u = 0; u < k.width; ++u) {
         if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-        const Eigen::Vector3d p = testing::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
+        const Eigen::Vector3d p =
+            test_support::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
         ASSERT_LT(p.z(), 0.01) << "a site on the box top at " << u << "," << v;
         closest = std::min(closest, DistanceToBox(p, box));
       }
@@ -154,15 +145,10 @@ TEST(PaperDetector, NanHolesNeverBecomeSitesAndKeepAFootprintAway) {
   ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
   ASSERT_GT(r.candidate_pixels, 0);
 
-  cv::Mat valid = (in.depth == in.depth) & (in.depth <= 20.0f), to_hole;  // NaN != NaN
-  cv::distanceTransform(valid, to_hole, cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  const cv::Mat valid = (in.depth == in.depth) & (in.depth <= 20.0f);  // NaN != NaN
   const float radius_px = static_cast<float>(k.fx * kFootprint / 10.0);
-  for (int v = 0; v < k.height; ++v)
-    for (int u = 0; u < k.width; ++u) {
-      if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-      ASSERT_TRUE(valid.at<uint8_t>(v, u)) << u << "," << v;
-      ASSERT_GE(to_hole.at<float>(v, u), radius_px - 1.0f) << u << "," << v;
-    }
+  ASSERT_NO_FATAL_FAILURE(
+      test_support::ExpectCandidatesClearOfHoles(r.candidate_mask, valid, radius_px));
   for (const DenseSite& s : r.dense)
     EXPECT_TRUE(valid.at<uint8_t>(cvRound(s.pixel.y), cvRound(s.pixel.x)));
 }

@@ -16,7 +16,10 @@
 
 #include "autonomy/perception/paper_detector.h"
 #include "autonomy/perception/site_pipeline.h"
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/detector_frame.h"
+#include "tests/support/ray_caster.h"
+#include "tests/support/stereo_noise.h"
 
 namespace lander::perception {
 namespace {
@@ -31,20 +34,17 @@ struct BenchScene {
 const BenchScene& Scene() {
   static const BenchScene scene = [] {
     BenchScene s;
-    testing::Scene world;
-    world.planes.push_back(testing::Plane{});
-    world.columns = testing::RandomColumns({-7.5, -5.5}, 30, 55, 0.2, 0.6, 11);  // 6 x 11 m
-    world.boxes.push_back({{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}});                  // a roof
+    test_support::Scene world;
+    world.planes.push_back(test_support::Plane{});
+    world.columns = test_support::RandomColumns({-7.5, -5.5}, 30, 55, 0.2, 0.6, 11);  // 6 x 11 m
+    world.boxes.push_back({{1.0, -4.0, 0.0}, {5.0, 0.0, 2.0}});                       // a roof
     world.boxes.push_back({{2.0, 2.0, 0.0}, {2.5, 2.5, 0.5}});
     world.boxes.push_back({{-1.0, 3.0, 0.0}, {-0.2, 3.6, 0.8}});
-    s.frame.intrinsics = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
-    s.frame.T_W_C = testing::LookingDown({0.0, 0.0, 10.0}, 3.0);
-    s.frame.depth = testing::RenderDepth(world, s.frame.intrinsics, s.frame.T_W_C);
-    s.frame.vehicle_p_W = s.frame.T_W_C.translation();
-    s.frame.footprint_radius = 0.5;
+    s.frame = test_support::SceneFrame(world, msgs::CameraIntrinsics::FromFovy(640, 480, 60.0),
+                                       test_support::LookingDown({0.0, 0.0, 10.0}, 3.0), 0.5);
     s.noisy = s.frame;
     s.noisy.depth = s.frame.depth.clone();
-    testing::AddStereoNoise(s.noisy.depth, s.frame.intrinsics.fx, 0.12, 0.1, 5);
+    test_support::AddStereoNoise(s.noisy.depth, s.frame.intrinsics.fx, 0.12, 0.1, 5);
     // 0.2 m sites over a 40 x 40 m area east of the frame, flat 5 m blocks at random heights
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> block_z(0.0, 3.0);

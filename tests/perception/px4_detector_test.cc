@@ -3,25 +3,23 @@
 #include <gtest/gtest.h>
 
 #include "autonomy/perception/site_pipeline.h"
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/detector_frame.h"
+#include "tests/support/ray_caster.h"
 
 namespace lander::perception {
 namespace {
 
 // PX4's n_points_threshold of 100 points a 0.25 m cell wants a dense cloud: 640x480 at 6 m
-FrameInput Frame(const testing::Scene& scene, const Eigen::Vector3d& camera_p_W) {
-  FrameInput in;
-  in.intrinsics = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
-  in.T_W_C = testing::LookingDown(camera_p_W);
-  in.depth = testing::RenderDepth(scene, in.intrinsics, in.T_W_C);
-  in.vehicle_p_W = camera_p_W;
-  return in;
+FrameInput Frame(const test_support::Scene& scene, const Eigen::Vector3d& camera_p_W) {
+  return test_support::SceneFrame(scene, msgs::CameraIntrinsics::FromFovy(640, 480, 60.0),
+                                  test_support::LookingDown(camera_p_W));
 }
 
 TEST(Px4Detector, FlatPlaneIsLandable) {
   Px4Detector detector;
   EXPECT_EQ(detector.cells(), 40);  // 10 m / 0.25 m, as PX4
-  const FrameResult r = detector.Detect(Frame({{testing::Plane{}}, {}, {}}, {0.1, -0.2, 6.0}));
+  const FrameResult r = detector.Detect(Frame({{test_support::Plane{}}, {}, {}}, {0.1, -0.2, 6.0}));
   ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
   ASSERT_FALSE(r.dense.empty());
   bool under_vehicle = false;
@@ -35,8 +33,8 @@ TEST(Px4Detector, FlatPlaneIsLandable) {
 }
 
 TEST(Px4Detector, RubbleLikeRandomSurfaceIsNot) {
-  testing::Scene rubble{
-      {testing::Plane{}}, {}, testing::RandomColumns({-6, -6}, 60, 60, 0.2, 0.6, 42)};
+  test_support::Scene rubble{
+      {test_support::Plane{}}, {}, test_support::RandomColumns({-6, -6}, 60, 60, 0.2, 0.6, 42)};
   Px4Detector detector;
   const FrameResult r = detector.Detect(Frame(rubble, {0, 0, 6.0}));
   ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
@@ -47,7 +45,7 @@ TEST(Px4Detector, WithoutWarmStartItWaitsLikePx4) {
   Px4DetectorOptions o;
   o.warm_start = false;
   Px4Detector detector(o);
-  const FrameInput in = Frame({{testing::Plane{}}, {}, {}}, {0, 0, 6.0});
+  const FrameInput in = Frame({{test_support::Plane{}}, {}, {}}, {0, 0, 6.0});
   // the hysteresis starts at 0 and needs 1 - 0.9^n > 0.4, i.e. n >= 5 frames
   for (int frame = 1; frame <= 4; ++frame) EXPECT_TRUE(detector.Detect(in).dense.empty()) << frame;
   EXPECT_FALSE(detector.Detect(in).dense.empty());
@@ -60,7 +58,7 @@ TEST(Px4Detector, SwapsInBehindTheSameInterface) {
   o.detector = DetectorKind::kPx4;
   SitePipeline pipeline(o);
   EXPECT_EQ(pipeline.detector().Name(), "px4");
-  const PipelineResult r = pipeline.Process(Frame({{testing::Plane{}}, {}, {}}, {0, 0, 6.0}));
+  const PipelineResult r = pipeline.Process(Frame({{test_support::Plane{}}, {}, {}}, {0, 0, 6.0}));
   ASSERT_EQ(r.frame.status, FrameStatus::kOk);
   ASSERT_EQ(r.clusters.sites.size(), 1u);
   EXPECT_NEAR(r.clusters.sites[0].p_W.head<2>().norm(), 0.0, 0.5);
@@ -69,7 +67,7 @@ TEST(Px4Detector, SwapsInBehindTheSameInterface) {
 
 TEST(Px4Detector, TheGridFollowsTheVehicle) {
   Px4Detector detector;
-  const testing::Scene plane{{testing::Plane{}}, {}, {}};
+  const test_support::Scene plane{{test_support::Plane{}}, {}, {}};
   detector.Detect(Frame(plane, {0, 0, 6.0}));
   const FrameResult moved = detector.Detect(Frame(plane, {20, 0, 6.0}));
   ASSERT_FALSE(moved.dense.empty());

@@ -7,7 +7,9 @@
 #include <stdexcept>
 
 #include "autonomy/perception/site_pipeline.h"
-#include "tests/perception/depth_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/detector_frame.h"
+#include "tests/support/ray_caster.h"
 
 namespace lander::perception {
 namespace {
@@ -47,14 +49,11 @@ TEST(SiteMap, TheSameSiteSeenInManyFramesStaysOneEntry) {
 TEST(SiteMap, ManyFramesOfOnePlaneDoNotGrowTheList) {
   const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   SitePipeline pipeline(PerceptionOptions{});
-  testing::Scene scene{{testing::Plane{}}, {}, {}};
+  test_support::Scene scene{{test_support::Plane{}}, {}, {}};
   size_t after_first = 0;
   for (int frame = 0; frame < 10; ++frame) {
-    FrameInput in;
-    in.intrinsics = k;
-    in.T_W_C = testing::LookingDown({0.01 * frame, -0.01 * frame, 10.0});
-    in.depth = testing::RenderDepth(scene, k, in.T_W_C);
-    in.vehicle_p_W = in.T_W_C.translation();
+    const FrameInput in = test_support::SceneFrame(
+        scene, k, test_support::LookingDown({0.01 * frame, -0.01 * frame, 10.0}));
     const PipelineResult r = pipeline.Process(in);
     ASSERT_EQ(r.frame.status, FrameStatus::kOk);
     if (frame == 0) after_first = pipeline.site_map().size();

@@ -7,13 +7,12 @@ lander_add_test(planning_test LABEL planning
     path_pruning_test.cc
     polynomial_trajectory_test.cc
     rrt_star_test.cc
-    scene.cc
     time_allocation_test.cc
-  DEPS lander::planning octomap octomath)
+  DEPS lander::planning lander::test_support octomap octomath)
 
 target_sources(lander_bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning_bench.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/polynomial_steer_rrt.cc
-  ${CMAKE_CURRENT_SOURCE_DIR}/scene.cc)
+  ${CMAKE_CURRENT_SOURCE_DIR}/polynomial_steer_rrt.cc)
 # the polynomial-steer comparison uses OMPL directly (lander_ompl, see autonomy/planning)
-target_link_libraries(lander_bench PRIVATE lander::planning lander_ompl octomap octomath)
+target_link_libraries(lander_bench PRIVATE lander::planning lander::test_support lander_ompl octomap
+                      octomath)

@@ -4,13 +4,13 @@
 
 #include <memory>
 
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::planning {
 namespace {
 
-using testing::Box;
-using testing::BuildScene;
+using test_support::Box;
+using test_support::BuildScene;
 
 // one occupied voxel [0, 0.5]^3 in an observed 10 m cube
 octomap::OcTree OneVoxel() {

@@ -2,15 +2,15 @@
 
 #include <gtest/gtest.h>
 
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::planning {
 namespace {
 
-using testing::Box;
-using testing::BuildScene;
-using testing::GroundAndWall;
-using testing::OccupiedLeaves;
+using test_support::Box;
+using test_support::BuildScene;
+using test_support::GroundAndWall;
+using test_support::OccupiedLeaves;
 
 // the observed region: covers the planner's search box for start (0, 0, 5) and site (20, 0, 0)
 const Eigen::Vector3d kSceneMin(-13, -13, -1), kSceneMax(33, 13, 18);

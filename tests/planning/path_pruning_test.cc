@@ -4,7 +4,7 @@
 
 #include <memory>
 
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::planning {
 namespace {
@@ -13,7 +13,7 @@ class PathPruning : public ::testing::Test {
  protected:
   // a 4 m block at the origin, everything else observed free
   PathPruning()
-      : tree_(testing::BuildScene({{{-2, -2, -2}, {2, 2, 2}}}, {-10, -10, -6}, {10, 10, 6})),
+      : tree_(test_support::BuildScene({{{-2, -2, -2}, {2, 2, 2}}}, {-10, -10, -6}, {10, 10, 6})),
         checker_(std::make_shared<OccupancyGrid>(tree_, Eigen::Vector3d(-9, -9, -5),
                                                  Eigen::Vector3d(9, 9, 5)),
                  CollisionOptions{}) {}

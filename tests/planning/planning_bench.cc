@@ -4,7 +4,7 @@
 
 #include "autonomy/planning/landing_planner.h"
 #include "tests/planning/polynomial_steer_rrt.h"
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::planning {
 namespace {
@@ -16,10 +16,10 @@ struct Scenario {
   Eigen::Vector3d site_W{30, 2, 0};
   octomap::OcTree tree;
 
-  Scenario() : tree(testing::BuildScene(Obstacles(), {-12, -12, -1}, {42, 14, 18})) {}
+  Scenario() : tree(test_support::BuildScene(Obstacles(), {-12, -12, -1}, {42, 14, 18})) {}
 
-  static std::vector<testing::Box> Obstacles() {
-    std::vector<testing::Box> boxes = testing::GroundAndWall(8.0, 6.0, 20.0, 0.0, 0.0);
+  static std::vector<test_support::Box> Obstacles() {
+    std::vector<test_support::Box> boxes = test_support::GroundAndWall(8.0, 6.0, 20.0, 0.0, 0.0);
     boxes.push_back({{14.5, -3, 0}, {16, -1, 12}});
     boxes.push_back({{18, 1.5, 0}, {19.5, 4, 12}});
     boxes.push_back({{22, -4, 0}, {23.5, -1.5, 12}});

@@ -101,6 +101,17 @@ class EdgeValidator : public ob::MotionValidator {
   PolynomialSteerOptions options_;
 };
 
+// the state at p_W with no velocity: the search runs rest to rest, like the landing approach
+ob::ScopedState<ob::RealVectorStateSpace> AtRest(const ob::StateSpacePtr& space,
+                                                 const Eigen::Vector3d& p_W) {
+  ob::ScopedState<ob::RealVectorStateSpace> state(space);
+  for (int i = 0; i < 3; ++i) {
+    state[i] = p_W[i];
+    state[3 + i] = 0.0;
+  }
+  return state;
+}
+
 }  // namespace
 
 PolynomialSteerResult PlanPolynomialSteer(const CollisionChecker& checker,
@@ -132,13 +143,7 @@ PolynomialSteerResult PlanPolynomialSteer(const CollisionChecker& checker,
   si->setup();
 
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
-  ob::ScopedState<ob::RealVectorStateSpace> start(space), goal(space);
-  for (int i = 0; i < 3; ++i) {
-    start[i] = start_W[i];
-    goal[i] = goal_W[i];
-    start[3 + i] = goal[3 + i] = 0.0;  // rest to rest, like the landing approach
-  }
-  pdef->setStartAndGoalStates(start, goal);
+  pdef->setStartAndGoalStates(AtRest(space, start_W), AtRest(space, goal_W));
   pdef->setOptimizationObjective(std::make_shared<EdgeCost>(si, options.time_penalty));
 
   auto planner = std::make_shared<SeededRrtStar>(si, options.rrt.seed);

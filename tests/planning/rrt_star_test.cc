@@ -4,26 +4,26 @@
 
 #include <memory>
 
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 namespace lander::planning {
 namespace {
 
-using testing::Box;
+using test_support::Box;
 
 // a region with the ground, a wall across x = 10 (|y| <= 5, 20 m tall) and, around
 // (20, 10, 5), a closed 1 m thick shell with a 4 m hollow inside
 class RrtStar : public ::testing::Test {
  protected:
   static std::vector<Box> Boxes() {
-    std::vector<Box> boxes = testing::GroundAndWall(10.0, 5.0, 20.0, 0.0, 0.0);
+    std::vector<Box> boxes = test_support::GroundAndWall(10.0, 5.0, 20.0, 0.0, 0.0);
     const Eigen::Vector3d c(20, 10, 5);
     const Eigen::Vector3d outer(3, 3, 3), inner(2, 2, 2);
     for (int axis = 0; axis < 3; ++axis) {
       for (double side : {-1.0, 1.0}) {
         Box face{c - outer, c + outer};
-        face.min_W[axis] = side < 0 ? c[axis] - outer[axis] : c[axis] + inner[axis];
-        face.max_W[axis] = side < 0 ? c[axis] - inner[axis] : c[axis] + outer[axis];
+        face.min[axis] = side < 0 ? c[axis] - outer[axis] : c[axis] + inner[axis];
+        face.max[axis] = side < 0 ? c[axis] - inner[axis] : c[axis] + outer[axis];
         boxes.push_back(face);
       }
     }
@@ -31,7 +31,7 @@ class RrtStar : public ::testing::Test {
   }
 
   RrtStar()
-      : tree_(testing::BuildScene(Boxes(), {-6, -12, -1}, {28, 16, 16})),
+      : tree_(test_support::BuildScene(Boxes(), {-6, -12, -1}, {28, 16, 16})),
         checker_(std::make_shared<OccupancyGrid>(tree_, lo_.array() - 1.5, hi_.array() + 1.5),
                  CollisionOptions{}) {}
 

@@ -5,6 +5,8 @@
 
 #include <cmath>
 
+#include "tests/support/camera_poses.h"
+
 namespace lander::scoring {
 namespace {
 
@@ -33,10 +35,9 @@ SeenMask WestSeen(const perception::SafetyGrid& g) {
   k.fx = k.fy = 415.6922;
   k.cx = 319.5;
   k.cy = 239.5;
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = Eigen::Vector3d(5.0, 5.0, 10.0);
-  EXPECT_EQ(seen.Mark(cv::Mat(480, 640, CV_32F, cv::Scalar(10.0f)), k, T).status,
+  EXPECT_EQ(seen.Mark(cv::Mat(480, 640, CV_32F, cv::Scalar(10.0f)), k,
+                      test_support::LookingDown({5.0, 5.0, 10.0}))
+                .status,
             ScoringStatus::kOk);
   return seen;
 }

@@ -6,15 +6,93 @@
 #include <algorithm>
 #include <cstdio>
 #include <map>
+#include <optional>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "app/scoring/detection_score.h"
+#include "app/scoring/safety_grid.h"
+#include "app/scoring/seen_mask.h"
+#include "autonomy/perception/site_pipeline.h"
 #include "tests/render/test_scene.h"
-#include "tests/scoring/survey.h"
-#include "worlds/generator.h"
-#include "worlds/world_spec.h"
+#include "tests/support/lawn_mower.h"
+#include "tests/support/survey.h"
+#include "worlds/ground_truth.h"
 
 namespace lander::scoring {
 namespace {
+
+using test_support::LawnMowerFrames;
+
+// what the detectors see: the rig's depth mode (and its noise or matcher) and the paper's preset
+struct SurveyOptions {
+  render::StereoRigOptions rig;  // gt by default
+  std::string preset = "sim";    // perception::Preset name, for both detectors
+};
+
+struct SurveyResult {
+  DetectionScore paper;  // the paper's detector, options.preset
+  DetectionScore px4;    // the PX4 safe landing planner baseline, same preset otherwise
+  int frames = 0;
+  int paper_sites = 0, px4_sites = 0;
+  double seen_fraction = 0.0;       // of the truth grid's cells
+  double seen_safe_fraction = 0.0;  // of the seen cells, the safe ones
+};
+
+// the ground truth over truth_area, the vehicle's stereo rig (options.rig's depth) at each
+// position (level, heading east), both detectors through SitePipeline; footprint: the ground
+// truth's. the seen mask is marked from ground-truth depth whatever the rig's mode, so the
+// detectors are scored on the same ground
+SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& truth_area,
+                    const std::vector<Eigen::Vector3d>& left_camera_positions,
+                    const SurveyOptions& options = {}) {
+  const worlds::GroundTruth truth =
+      worlds::GroundTruth::FromWorld(world, truth_area, worlds::GroundTruthOptions{});
+  const perception::SafetyGrid grid = SafetyGridFromTruth(truth);
+  const double footprint = truth.options().safety.footprint_radius;
+
+  const std::optional<perception::PerceptionOptions> preset = perception::Preset(options.preset);
+  if (!preset) throw std::invalid_argument("survey: no preset " + options.preset);
+  perception::PerceptionOptions paper_options = *preset;
+  perception::PerceptionOptions px4_options = paper_options;
+  px4_options.detector = perception::DetectorKind::kPx4;
+  perception::SitePipeline paper(paper_options), px4(px4_options);
+  SeenMask seen(grid);
+
+  SurveyResult result;
+  render::TestScene scene = render::MakeScene(world);
+  test_support::PosedSurveyOptions posed;
+  posed.rig = options.rig;
+  posed.frame_period = 0.05;
+  test_support::RenderPosedSurvey(
+      scene, left_camera_positions, posed, [&](const test_support::SurveyFrame& frame) {
+        if (!frame.rendered.status.ok()) throw std::runtime_error("survey: a frame did not render");
+        perception::FrameInput input;
+        input.depth = frame.rendered.frame.depth;
+        input.intrinsics = frame.rendered.frame.intrinsics;
+        input.T_W_C = frame.T_W_C;
+        input.vehicle_p_W = input.T_W_C.translation();
+        input.footprint_radius = footprint;
+        paper.Process(input);
+        px4.Process(input);
+        const MarkResult mark = seen.Mark(frame.truth_depth, input.intrinsics, input.T_W_C);
+        if (mark.status != ScoringStatus::kOk) throw std::runtime_error("survey: " + mark.message);
+        ++result.frames;
+      });
+  const std::vector<perception::LandingSite> paper_sites = paper.site_map().Cluster().sites;
+  const std::vector<perception::LandingSite> px4_sites = px4.site_map().Cluster().sites;
+  result.paper = ScoreDetection(paper_sites, grid, seen, footprint);
+  result.px4 = ScoreDetection(px4_sites, grid, seen, footprint);
+  result.paper_sites = static_cast<int>(paper_sites.size());
+  result.px4_sites = static_cast<int>(px4_sites.size());
+  result.seen_fraction = static_cast<double>(seen.SeenCells()) / grid.safe.total();
+  result.seen_safe_fraction =
+      result.paper.seen_cells > 0
+          ? static_cast<double>(result.paper.seen_safe_cells) / result.paper.seen_cells
+          : 0.0;
+  return result;
+}
 
 void Print(const std::string& world, const SurveyResult& r) {
   const auto row = [&](const char* detector, const DetectionScore& s) {
@@ -63,16 +141,14 @@ TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
   std::printf("  | world           | det.  | precision | recall | sites | regions | seen |\n");
   std::map<std::string, SurveyResult> results;
   for (const char* name : {"collapsed_block", "rubble_field", "flat_control"}) {
-    worlds::WorldSpec spec = worlds::Preset(name);
-    spec.seed = 1;
-    const worlds::World world = worlds::Generate(spec);
+    const worlds::World world = test_support::GenerateSurveyWorld({name, 1});
     // 15 frames from 10 m, heading east; each sees 11.5 m along x and 15.4 m along y (the
     // image's long side lies along the body's y), so frames 9 m and lanes 12 m apart overlap by
     // more than a footprint: the seen ground stays connected where nothing hides it
-    const SurveyResult r =
-        Survey(world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
-               LawnMower(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
-                         Eigen::Vector2d(9.0, 12.0), 10.0));
+    const SurveyResult r = Survey(
+        world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
+        LawnMowerFrames(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
+                        9.0, 12.0, 10.0));
     Print(name, r);
     ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;
     ASSERT_EQ(r.px4.status, ScoringStatus::kOk) << r.px4.message;
@@ -105,16 +181,14 @@ TEST(DetectorPresets, PrecisionAndRecallOnNoisyDepth) {
   for (const auto& [mode, preset] : {std::pair{render::DepthMode::kGroundTruthNoise, "sim"},
                                      std::pair{render::DepthMode::kStereo, "real"}}) {
     for (const char* name : {"collapsed_block", "rubble_field"}) {
-      worlds::WorldSpec spec = worlds::Preset(name);
-      spec.seed = 1;
-      const worlds::World world = worlds::Generate(spec);
+      const worlds::World world = test_support::GenerateSurveyWorld({name, 1});
       SurveyOptions options;
       options.rig.depth_mode = mode;
       options.preset = preset;
       const SurveyResult r = Survey(
           world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
-          LawnMower(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
-                    Eigen::Vector2d(9.0, 12.0), 10.0),
+          LawnMowerFrames(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
+                          9.0, 12.0, 10.0),
           options);
       const std::string label = std::string(name) + "/" + std::string(render::DepthModeName(mode));
       Print(label, r);

@@ -7,8 +7,12 @@
 #include <limits>
 #include <opencv2/core.hpp>
 
+#include "tests/support/camera_poses.h"
+
 namespace lander::scoring {
 namespace {
+
+using test_support::LookingDown;
 
 constexpr double kFocal = 415.6922;  // px, 60 deg vertical field of view over 480 rows
 
@@ -20,14 +24,6 @@ msgs::CameraIntrinsics Intrinsics() {
   k.cx = 319.5;
   k.cy = 239.5;
   return k;
-}
-
-// the optical frame looking straight down from p_W: x_C east, y_C south, z_C down
-Eigen::Isometry3d LookingDown(const Eigen::Vector3d& p_W) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  T.translation() = p_W;
-  return T;
 }
 
 // 40 x 40 m of 0.05 m cells centred on the origin

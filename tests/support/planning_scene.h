@@ -1,3 +1,4 @@
+// the planning tests' scenes: the analytic boxes (ray_caster.h) as a fully observed OctoMap
 #pragma once
 
 #include <octomap/OcTree.h>
@@ -5,13 +6,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-namespace lander::planning::testing {
+#include "tests/support/ray_caster.h"
 
-// an axis-aligned box of the analytic scene, m in W
-struct Box {
-  Eigen::Vector3d min_W;
-  Eigen::Vector3d max_W;
-};
+namespace lander::test_support {
 
 // an OctoMap of a known scene: every 0.5 m voxel in [min_W, max_W] is observed, occupied when
 // its centre lies inside one of the boxes, free otherwise (space outside stays unknown)
@@ -36,4 +33,4 @@ class OccupiedLeaves {
 std::vector<Box> GroundAndWall(double wall_x, double half_span, double height, double window_size,
                                double window_z);
 
-}  // namespace lander::planning::testing
+}  // namespace lander::test_support

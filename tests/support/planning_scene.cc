@@ -1,10 +1,10 @@
-#include "tests/planning/scene.h"
+#include "tests/support/planning_scene.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace lander::planning::testing {
+namespace lander::test_support {
 
 octomap::OcTree BuildScene(const std::vector<Box>& occupied, const Eigen::Vector3d& min_W,
                            const Eigen::Vector3d& max_W, double resolution) {
@@ -16,7 +16,7 @@ octomap::OcTree BuildScene(const std::vector<Box>& occupied, const Eigen::Vector
       for (int ix = lo.x(); ix < hi.x(); ++ix) {
         const Eigen::Vector3d c = (Eigen::Vector3d(ix, iy, iz).array() + 0.5) * resolution;
         const bool inside = std::any_of(occupied.begin(), occupied.end(), [&](const Box& b) {
-          return (c.array() >= b.min_W.array()).all() && (c.array() <= b.max_W.array()).all();
+          return (c.array() >= b.min.array()).all() && (c.array() <= b.max.array()).all();
         });
         tree.updateNode(octomap::point3d(float(c.x()), float(c.y()), float(c.z())), inside, true);
       }
@@ -41,7 +41,7 @@ double OccupiedLeaves::Distance(const Eigen::Vector3d& p_W) const {
   double best = std::numeric_limits<double>::infinity();
   for (const Box& b : boxes_) {
     const Eigen::Vector3d gap =
-        (b.min_W - p_W).cwiseMax(p_W - b.max_W).cwiseMax(Eigen::Vector3d::Zero());
+        (b.min - p_W).cwiseMax(p_W - b.max).cwiseMax(Eigen::Vector3d::Zero());
     best = std::min(best, gap.norm());
   }
   return best;
@@ -64,4 +64,4 @@ std::vector<Box> GroundAndWall(double wall_x, double half_span, double height, d
   return boxes;
 }
 
-}  // namespace lander::planning::testing
+}  // namespace lander::test_support
