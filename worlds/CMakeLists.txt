@@ -9,16 +9,19 @@ lander_add_module(worlds
     ground.cc
     ground_truth.cc
     ground_truth_io.cc
+    heaps.cc
     height_map.cc
     imported_mesh.cc
     layout.cc
     mesh_import.cc
+    pieces.cc
     polytope.cc
     safety_map.cc
     scene.cc
     scene_mjcf.cc
     solid.cc
     spec_overrides.cc
+    structure.cc
     textures.cc
     world_document.cc
     world_spec.cc

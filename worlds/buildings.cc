@@ -2,6 +2,7 @@
 
 #include "worlds/generators.h"
 #include "worlds/materials.h"
+#include "worlds/pieces.h"
 #include "worlds/random_draws.h"
 
 namespace lander::worlds {
@@ -20,7 +21,7 @@ Eigen::Quaterniond WallFrame(const Eigen::Vector2d& along) {
 
 // broken wall remains along one side from a to b: segments of random height with gaps
 void AddWallSide(Layout& layout, RandomStream& rng, const WorldSpec& spec, const Eigen::Vector2d& a,
-                 const Eigen::Vector2d& b, const std::string& name) {
+                 const Eigen::Vector2d& b, const std::string& name, int structure) {
   const double length = (b - a).norm();
   const Eigen::Vector2d dir = (b - a) / length;
   const Eigen::Quaterniond q = WallFrame(dir);
@@ -51,21 +52,106 @@ void AddWallSide(Layout& layout, RandomStream& rng, const WorldSpec& spec, const
           Eigen::Vector3d(0.5 * seg * frac, 0.5 * extra, 0.5 * spec.wall_thickness),
           materials::kBrick));
     }
-    layout.Place(parts);
+    layout.Place(parts, structure);
     s += seg;
   }
 }
 
 // one slab (box) centred over (x, y), tilted about a horizontal axis, dropped onto what is below
 void DropSlab(Layout& layout, const std::string& name, const Eigen::Vector2d& xy, double yaw,
-              const Eigen::Vector2d& half, double thickness, double tilt, double tilt_axis) {
+              const Eigen::Vector2d& half, double thickness, double tilt, double tilt_axis,
+              int structure) {
   const Eigen::Quaterniond q =
       Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(tilt_axis), std::sin(tilt_axis), 0)) *
       Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
   std::vector<Solid> slab{BoxSolid(name, Eigen::Vector3d(xy.x(), xy.y(), 50.0), q,
                                    Eigen::Vector3d(half.x(), half.y(), 0.5 * thickness),
                                    materials::kSlab)};
-  layout.Drop(slab);
+  layout.Drop(slab, structure);
+}
+
+// a crushed storey under a slab: 4 to 7 column stumps, each a little shorter than the storey,
+// dropped onto what is below within the slab's area (centre xy, half sides along yaw). the slab
+// dropped next rests on the tallest
+void AddStoreyStumps(Layout& layout, RandomStream& rng, const WorldSpec& spec,
+                     const std::string& name, const Eigen::Vector2d& xy, double yaw,
+                     const Eigen::Vector2d& half, int structure) {
+  const Eigen::Rotation2Dd R(yaw);
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
+  const int stumps = IntBetween(rng, 4, 7);
+  for (int k = 0; k < stumps; ++k) {
+    const Eigen::Vector2d at =
+        xy + R * Eigen::Vector2d(Between(rng, -0.8, 0.8) * half.x(), Between(rng, -0.8, 0.8) * half.y());
+    const double side = Between(rng, 0.3, 0.5);
+    const double height = spec.storey_height * Between(rng, 0.75, 1.0);
+    std::vector<Solid> stump{BoxSolid(name + "_stump" + std::to_string(k),
+                                      Eigen::Vector3d(at.x(), at.y(), 50.0), q,
+                                      Eigen::Vector3d(0.5 * side, 0.5 * side, 0.5 * height),
+                                      materials::kConcrete)};
+    layout.Drop(stump, structure);
+  }
+}
+
+// a building still standing: its body up to a flat roof, parapets along the roof's edges (one
+// side may have fallen), debris on the roof
+void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spec,
+                         const Footprint& f, const std::string& name, int structure) {
+  const Eigen::Rotation2Dd R(f.yaw);
+  const Eigen::Quaterniond q_yaw(Eigen::AngleAxisd(f.yaw, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector2d c[4] = {f.centre + R * Eigen::Vector2d(-f.half.x(), -f.half.y()),
+                                f.centre + R * Eigen::Vector2d(f.half.x(), -f.half.y()),
+                                f.centre + R * Eigen::Vector2d(f.half.x(), f.half.y()),
+                                f.centre + R * Eigen::Vector2d(-f.half.x(), f.half.y())};
+  double low = HUGE_VAL, high = -HUGE_VAL;
+  for (const Eigen::Vector2d& p : c) {
+    low = std::min(low, layout.ground().Height(p.x(), p.y()));
+    high = std::max(high, layout.ground().Height(p.x(), p.y()));
+  }
+  const double base = low - 0.3;  // footing in the ground
+  const double roof = high + Between(rng, spec.roof_height_min, spec.roof_height_max);
+  layout.Place({BoxSolid(name + "_body", Eigen::Vector3d(f.centre.x(), f.centre.y(), 0.5 * (base + roof)),
+                         q_yaw, Eigen::Vector3d(f.half.x(), f.half.y(), 0.5 * (roof - base)),
+                         materials::kConcrete)},
+               structure);
+  const double t = spec.wall_thickness;
+  const int fallen = Chance(rng, 0.3) ? IntBetween(rng, 0, 3) : -1;
+  for (int side = 0; side < 4; ++side) {
+    const double height = Between(rng, spec.parapet_height_min, spec.parapet_height_max);
+    if (side == fallen || height <= 0.0) continue;
+    const Eigen::Vector2d a = c[side], b = c[(side + 1) % 4];
+    const Eigen::Vector2d dir = (b - a).normalized();
+    const Eigen::Vector2d inward(-dir.y(), dir.x());  // the corners run counter-clockwise
+    // a centimetre inside the roof's edge and short of its corners: the body alone is the outline
+    const Eigen::Vector2d mid = 0.5 * (a + b) + inward * (0.5 * t + 0.01);
+    layout.Place({BoxSolid(name + "_parapet" + std::to_string(side),
+                           Eigen::Vector3d(mid.x(), mid.y(), roof + 0.5 * height), WallFrame(dir),
+                           Eigen::Vector3d(0.5 * (b - a).norm() - 0.01, 0.5 * height, 0.5 * t),
+                           materials::kBrick)},
+                 structure);
+  }
+  // debris fallen on the roof, within the parapets
+  const Eigen::Vector2d inner = f.half - Eigen::Vector2d::Constant(t + 0.2);
+  const int pieces = static_cast<int>(
+      std::lround(spec.roof_debris_density * 4.0 * f.half.x() * f.half.y() / 100.0));
+  const double size_max = std::min(spec.debris_size_max, 1.0);
+  const double size_min = std::min(spec.debris_size_min, size_max);
+  for (int i = 0; i < pieces; ++i) {
+    const double size = LogBetween(rng, size_min, size_max);
+    const Eigen::Vector3d half =
+        0.5 * size * Eigen::Vector3d(1, Between(rng, 0.4, 1), Between(rng, 0.2, 0.6));
+    const Eigen::Vector2d xy =
+        f.centre + R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
+                                       Between(rng, -1, 1) * (inner.y() - half.x()));  // any way round
+    const Eigen::Quaterniond q = PieceAttitude(rng);
+    const std::string piece = name + "_roof" + std::to_string(i);
+    std::vector<Solid> solid{
+        Chance(rng, 0.5)
+            ? BoxSolid(piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q, half,
+                       materials::kRubble)
+            : PolytopeSolid(layout.scene(), piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0),
+                            q, ChippedBox(rng, half), materials::kConcrete)};
+    layout.Drop(solid, structure);
+  }
 }
 
 }  // namespace
@@ -91,6 +177,12 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
         false);
     out.push_back(f);
     const std::string name = "bldg" + std::to_string(b);
+    const int structure = layout.AddStructure(StructureKind::kBuilding, name);
+    // (no draw when nothing stands: the worlds without standing buildings keep their bytes)
+    if (spec.building_standing_fraction > 0.0 && Chance(rng, spec.building_standing_fraction)) {
+      AddStandingBuilding(layout, rng, spec, f, name, structure);
+      continue;
+    }
 
     // the wall remains around the footprint
     const Eigen::Rotation2Dd R(f.yaw);
@@ -100,7 +192,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
                                   f.centre + R * Eigen::Vector2d(-f.half.x(), f.half.y())};
     for (int side = 0; side < 4; ++side) {
       AddWallSide(layout, rng, spec, c[side], c[(side + 1) % 4],
-                  name + "_wall" + std::to_string(side));
+                  name + "_wall" + std::to_string(side), structure);
     }
 
     // pancaked slabs inside the walls, the lower ones tilted anywhere in the range, the top one
@@ -118,6 +210,9 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
           R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
                               Between(rng, -1, 1) * (inner.y() - half.y()));
       const std::string slab = name + "_slab" + std::to_string(k);
+      if (spec.storey_height > 0.0) {
+        AddStoreyStumps(layout, rng, spec, slab, f.centre + offset, f.yaw, half, structure);
+      }
       if (!flat && Chance(rng, 0.3)) {
         // folded: two halves tilted about the fold line, each dropped on its own
         const Eigen::Vector2d fold = R * Eigen::Vector2d(1, 0);
@@ -127,12 +222,12 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
           const double axis = f.yaw + 0.5 * M_PI + Between(rng, -0.2, 0.2);
           DropSlab(layout, slab + (side ? "b" : "a"), xy, f.yaw,
                    Eigen::Vector2d(0.5 * half.x() - 0.05, half.y()), spec.slab_thickness,
-                   sign * tilt, axis);
+                   sign * tilt, axis, structure);
         }
         continue;
       }
       DropSlab(layout, slab, f.centre + offset, f.yaw, half, spec.slab_thickness, tilt,
-               Between(rng, 0, 2 * M_PI));
+               Between(rng, 0, 2 * M_PI), structure);
     }
   }
   return out;

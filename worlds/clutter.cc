@@ -65,7 +65,7 @@ void AddCar(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index)
       Eigen::AngleAxisd(Between(rng, -4, 4) * kDeg, Eigen::Vector3d::UnitX()) * pose;
   std::vector<Solid> car;
   for (const Solid& s : local) car.push_back(Moved(s, Eigen::Vector3d(xy.x(), xy.y(), 20.0), q));
-  layout.Drop(car);
+  layout.Drop(car, layout.AddStructure(StructureKind::kCar, name));
 }
 
 void AddTree(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index) {
@@ -102,7 +102,7 @@ void AddTree(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index
         Eigen::Vector3d(r, r * Between(rng, 0.6, 1.0), r * Between(rng, 0.45, 0.7)),
         materials::kFoliage));
   }
-  layout.Drop(tree);
+  layout.Drop(tree, layout.AddStructure(StructureKind::kTree, name));
 }
 
 // a pole with its foot 0.6 m in the ground, standing or leaning
@@ -117,9 +117,10 @@ void AddPole(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index
                              std::cos(lean));
   const double buried = 0.6, total = height + buried;
   const Eigen::Vector3d foot(xy.x(), xy.y(), layout.ground().Height(xy.x(), xy.y()) - buried);
-  layout.Place(
-      {RoundSolid(GeomType::kCylinder, "pole" + std::to_string(index), foot + 0.5 * total * axis,
-                  ZTo(axis), Eigen::Vector3d(radius, 0.5 * total, 0), materials::kPole)});
+  const std::string name = "pole" + std::to_string(index);
+  layout.Place({RoundSolid(GeomType::kCylinder, name, foot + 0.5 * total * axis, ZTo(axis),
+                           Eigen::Vector3d(radius, 0.5 * total, 0), materials::kPole)},
+               layout.AddStructure(StructureKind::kPole, name));
 }
 
 // a free-standing broken wall: stepped segments, footing in the ground, maybe leaning
@@ -148,7 +149,7 @@ void AddBrokenWall(Layout& layout, RandomStream& rng, const WorldSpec& spec, int
                             q, Eigen::Vector3d(0.5 * seg, 0.5 * height, 0.5 * spec.wall_thickness),
                             Chance(rng, 0.5) ? materials::kBrick : materials::kConcrete));
   }
-  layout.Place(wall);
+  layout.Place(wall, layout.AddStructure(StructureKind::kWall, "bwall" + std::to_string(index)));
 }
 
 }  // namespace

@@ -2,12 +2,11 @@
 
 #include "worlds/generators.h"
 #include "worlds/materials.h"
+#include "worlds/pieces.h"
 #include "worlds/random_draws.h"
 
 namespace lander::worlds {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 // a point of a pile: near a building's outline (rubble spills mostly outwards, some lies on the
 // slabs) or around a free pile centre
@@ -32,43 +31,18 @@ Eigen::Vector2d PilePoint(RandomStream& rng, const Footprint& f, double spread) 
   return f.centre + R * (p + n * out);
 }
 
-// a piece lying on its broad face (thin local z up) with some tilt, or tumbled anyhow
-Eigen::Quaterniond PieceAttitude(RandomStream& rng) {
-  const Eigen::Quaterniond yaw(
-      Eigen::AngleAxisd(Between(rng, 0, 2 * M_PI), Eigen::Vector3d::UnitZ()));
-  if (Chance(rng, 0.15)) {
-    const Eigen::Vector3d axis =
-        Eigen::Vector3d(rng.Gaussian(), rng.Gaussian(), rng.Gaussian()).normalized();
-    return yaw * Eigen::Quaterniond(Eigen::AngleAxisd(Between(rng, 0, M_PI), axis));
-  }
-  const double tilt = std::min(40.0, std::abs(rng.Gaussian()) * 12.0) * kDeg,
-               heading = Between(rng, 0, 2 * M_PI);
-  return Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(heading), std::sin(heading), 0)) * yaw;
-}
-
-// a box chipped by a few random planes through its corners: a concrete chunk or a stone
-Planes ChippedBox(RandomStream& rng, const Eigen::Vector3d& half) {
-  Planes planes = BoxPlanes(half);
-  const int chips = IntBetween(rng, 3, 6);
-  for (int k = 0; k < chips; ++k) {
-    const Eigen::Vector3d n =
-        Eigen::Vector3d(rng.Gaussian(), rng.Gaussian(), rng.Gaussian()).normalized();
-    const double support = half.dot(n.cwiseAbs());  // the farthest corner along n
-    planes.push_back((Eigen::Vector4d() << n, Between(rng, 0.62, 0.9) * support).finished());
-  }
-  return planes;
-}
-
 }  // namespace
 
 void AddDebris(Layout& layout, const WorldSpec& spec, const std::vector<Footprint>& buildings) {
   RandomStream rng(spec.seed, "worlds/debris");
   const double area = spec.size_x * spec.size_y;
   std::vector<Eigen::Vector2d> piles;
+  std::vector<int> pile_ids;  // each free pile is a structure: the pieces within its radius
   const int free_piles = static_cast<int>(std::lround(spec.debris_pile_density * area / 100.0));
   for (int k = 0; k < free_piles; ++k) {
     piles.emplace_back(Between(rng, -0.5, 0.5) * spec.size_x,
                        Between(rng, -0.5, 0.5) * spec.size_y);
+    pile_ids.push_back(layout.AddStructure(StructureKind::kPile, "pile" + std::to_string(k)));
   }
   const int pieces = static_cast<int>(std::lround(spec.debris_density * area / 100.0));
   const char* kinds[] = {materials::kRubble, materials::kConcrete, materials::kBrick,
@@ -82,13 +56,19 @@ void AddDebris(Layout& layout, const WorldSpec& spec, const std::vector<Footprin
              : Eigen::Vector3d(1, Between(rng, 0.5, 1), Between(rng, 0.3, 0.8)));
     Eigen::Vector2d xy(Between(rng, -0.5, 0.5) * spec.size_x,
                        Between(rng, -0.5, 0.5) * spec.size_y);
+    int structure = -1;
     if (Chance(rng, spec.debris_clustering) && (!buildings.empty() || !piles.empty())) {
       const int which = IntBetween(rng, 0, static_cast<int>(buildings.size() + piles.size()) - 1);
       if (which < static_cast<int>(buildings.size())) {
         xy = PilePoint(rng, buildings[which], spec.debris_pile_radius);
       } else {
-        xy = piles[which - buildings.size()] +
+        const Eigen::Vector2d& centre = piles[which - buildings.size()];
+        xy = centre +
              spec.debris_pile_radius * Eigen::Vector2d(rng.Gaussian(), rng.Gaussian()) * 0.6;
+        // the outliers are scattered debris, not the pile an operator sees
+        if ((xy - centre).norm() <= spec.debris_pile_radius) {
+          structure = pile_ids[which - buildings.size()];
+        }
       }
     }
     const Eigen::Quaterniond q = PieceAttitude(rng);
@@ -100,7 +80,7 @@ void AddDebris(Layout& layout, const WorldSpec& spec, const std::vector<Footprin
     std::vector<Solid> piece{
         box ? BoxSolid(name, start, q, half, material)
             : PolytopeSolid(layout.scene(), name, start, q, chipped, material)};
-    layout.Drop(piece);
+    layout.Drop(piece, structure);
   }
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/random_stream.h"
+#include "worlds/heaps.h"
 
 namespace lander::worlds {
 
@@ -89,6 +90,17 @@ Ground MakeGround(const WorldSpec& spec) {
         const double d = std::sqrt(u * u + w * w);
         if (d < 1.0) z[r * cols + c] += height * 0.5 * (1.0 + std::cos(M_PI * d));
       }
+    }
+  }
+
+  // the cores of the large heaps (their pieces come later, AddHeaps)
+  for (const HeapPlan& heap : PlanHeaps(spec)) {
+    const int c0 = std::max(0, static_cast<int>((heap.centre.x() - heap.radius - x0) / cell));
+    const int c1 = std::min(cols - 1, static_cast<int>((heap.centre.x() + heap.radius - x0) / cell) + 1);
+    const int r0 = std::max(0, static_cast<int>((heap.centre.y() - heap.radius - y0) / cell));
+    const int r1 = std::min(rows - 1, static_cast<int>((heap.centre.y() + heap.radius - y0) / cell) + 1);
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) z[r * cols + c] += heap.CoreHeight(x0 + c * cell, y0 + r * cell);
     }
   }
 

@@ -63,6 +63,32 @@ bool GroundTruth::SafeAt(double x, double y) const {
   return frame_.CellOf(x, y, &r, &c) && safety_.safe.at<uint8_t>(r, c) != 0;
 }
 
+const Structure* GroundTruth::FindStructure(int id) const {
+  for (const Structure& s : structures_) {
+    if (s.id == id) return &s;
+  }
+  return nullptr;
+}
+
+double GroundTruth::SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon) const {
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& p : polygon) box.extend(p);
+  int r0, c0, r1, c1;
+  const bool a = frame_.CellOf(box.min().x(), box.max().y(), &r0, &c0);
+  const bool b = frame_.CellOf(box.max().x(), box.min().y(), &r1, &c1);
+  if (!a) r0 = 0, c0 = 0;
+  if (!b) r1 = frame_.rows - 1, c1 = frame_.cols - 1;
+  int inside = 0, safe = 0;
+  for (int r = std::max(0, r0); r <= std::min(frame_.rows - 1, r1); ++r) {
+    for (int c = std::max(0, c0); c <= std::min(frame_.cols - 1, c1); ++c) {
+      if (!ConvexPolygonContains(polygon, frame_.CellCentre(r, c))) continue;
+      ++inside;
+      safe += safety_.safe.at<uint8_t>(r, c) != 0;
+    }
+  }
+  return inside > 0 ? static_cast<double>(safe) / inside : 0.0;
+}
+
 double GroundTruth::SafeFraction() const {
   return static_cast<double>(cv::countNonZero(safety_.safe)) /
          std::max(1, frame_.rows * frame_.cols);

@@ -10,6 +10,7 @@
 #include "sim/world_mjcf.h"
 #include "worlds/map_frame.h"
 #include "worlds/safety_map.h"
+#include "worlds/structure.h"
 
 namespace lander::worlds {
 
@@ -46,6 +47,13 @@ class GroundTruth {
   const GroundTruthOptions& options() const { return options_; }
   double SafeFraction() const;  // share of the map's cells that are safe
 
+  // the structures the world's generator placed (World::structures); none for imported worlds
+  const std::vector<Structure>& structures() const { return structures_; }
+  void SetStructures(std::vector<Structure> structures) { structures_ = std::move(structures); }
+  const Structure* FindStructure(int id) const;  // nullptr for an unknown id
+  // share of the safe cells among those whose centre lies inside the polygon (0 when none does)
+  double SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon) const;
+
  private:
   float At(const cv::Mat& map, double x, double y) const;
 
@@ -53,6 +61,7 @@ class GroundTruth {
   cv::Mat height_;
   SafetyMaps safety_;
   GroundTruthOptions options_;
+  std::vector<Structure> structures_;
 };
 
 }  // namespace lander::worlds

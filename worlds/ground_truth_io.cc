@@ -20,7 +20,74 @@ void WriteImage(const std::filesystem::path& path, const cv::Mat& image) {
   if (!ok) throw std::runtime_error(path.string() + ": cannot write the image");
 }
 
+// bgr outline colour of a kind on the preview
+cv::Scalar KindColour(StructureKind kind) {
+  switch (kind) {
+    case StructureKind::kBuilding:
+      return {255, 255, 255};
+    case StructureKind::kPile:
+      return {255, 0, 255};
+    case StructureKind::kCar:
+      return {255, 255, 0};
+    case StructureKind::kWall:
+      return {0, 255, 255};
+    case StructureKind::kTree:
+      return {0, 200, 0};
+    case StructureKind::kPole:
+      return {160, 160, 160};
+  }
+  return {255, 255, 255};
+}
+
+// each structure's footprint outlined in its kind's colour, its id at its centre
+void DrawStructures(const GroundTruth& gt, cv::Mat& image) {
+  const MapFrame& f = gt.frame();
+  auto pixel = [&](const Eigen::Vector2d& p) {
+    return cv::Point(static_cast<int>(std::lround((p.x() - f.x_min) / f.cell)),
+                     static_cast<int>(std::lround((f.y_max - p.y()) / f.cell)));
+  };
+  for (const Structure& s : gt.structures()) {
+    std::vector<cv::Point> outline;
+    for (const Eigen::Vector2d& p : s.footprint) outline.push_back(pixel(p));
+    if (outline.empty()) continue;
+    cv::polylines(image, outline, true, KindColour(s.kind), 2, cv::LINE_AA);
+  }
+  for (const Structure& s : gt.structures()) {
+    const std::string id = std::to_string(s.id);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(id, cv::FONT_HERSHEY_SIMPLEX, 0.6, 2, &baseline);
+    const cv::Point at = pixel(s.centre) + cv::Point(-size.width / 2, size.height / 2);
+    cv::putText(image, id, at, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 4, cv::LINE_AA);
+    cv::putText(image, id, at, cv::FONT_HERSHEY_SIMPLEX, 0.6, KindColour(s.kind), 2, cv::LINE_AA);
+  }
+}
+
+nlohmann::ordered_json Point(const Eigen::Vector2d& p) { return {p.x(), p.y()}; }
+
 }  // namespace
+
+nlohmann::ordered_json StructuresJson(const std::vector<Structure>& structures) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const Structure& s : structures) {
+    nlohmann::ordered_json footprint = nlohmann::ordered_json::array();
+    for (const Eigen::Vector2d& p : s.footprint) footprint.push_back(Point(p));
+    list.push_back({{"id", s.id},
+                    {"kind", ToString(s.kind)},
+                    {"name", s.name},
+                    {"footprint", footprint},
+                    {"top_height", s.top_height},
+                    {"ground_height", s.ground_height},
+                    {"height_above_ground", s.top_height - s.ground_height},
+                    {"centre", Point(s.centre)},
+                    {"radius", s.radius}});
+  }
+  return {{"frame", "W (ENU, metres)"},
+          {"footprint_is", "convex hull of the structure seen from above, counter-clockwise [x, y]"},
+          {"top_height_is", "z of its highest point"},
+          {"ground_height_is", "z of the street round it (median of the bare ground 0.5 m to 2 m outside)"},
+          {"centre_radius_is", "the smallest circle enclosing the footprint"},
+          {"structures", list}};
+}
 
 cv::Mat PreviewImage(const GroundTruth& gt) {
   const cv::Mat& z = gt.height();
@@ -60,6 +127,7 @@ cv::Mat PreviewImage(const GroundTruth& gt) {
                                     : cv::Vec3b(0, 0, 0);
     }
   }
+  DrawStructures(gt, out);
   return out;
 }
 
@@ -99,12 +167,14 @@ void SaveGroundTruth(const GroundTruth& gt, const std::filesystem::path& dir) {
         {"safe_fraction", gt.SafeFraction()}}},
   };
   WriteFile(dir / "gt_height.json", meta.dump(2) + "\n");
+  WriteFile(dir / "gt_structures.json", StructuresJson(gt.structures()).dump(2) + "\n");
 }
 
 GroundTruth WriteWorldDirectory(const World& world, const GroundTruthOptions& options,
                                 const std::filesystem::path& dir) {
   WriteWorldDocument(world.mjcf, dir);
   GroundTruth gt = GroundTruth::FromWorld(world.mjcf, world.area, options);
+  gt.SetStructures(world.structures);
   SaveGroundTruth(gt, dir);
   return gt;
 }

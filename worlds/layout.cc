@@ -10,6 +10,42 @@ Eigen::AlignedBox2d Footprint(const Eigen::AlignedBox3d& b) {
   return Eigen::AlignedBox2d(b.min().head<2>(), b.max().head<2>());
 }
 
+// points on the solid's surface in W whose hull is the solid's (polytopes: the vertices) or
+// close to it (round shapes: rings of 16 directions at 7 latitudes of the unit sphere, mapped
+// onto the shape)
+std::vector<Eigen::Vector3d> OutlinePoints(const Solid& s) {
+  if (!s.vertices.empty()) return s.WorldVertices();
+  std::vector<Eigen::Vector3d> out;
+  const Eigen::Matrix3d R = s.geom.quat.toRotationMatrix();
+  const Eigen::Vector3d& size = s.geom.size;
+  for (int i = -3; i <= 3; ++i) {
+    const double lat = i * M_PI / 6.0;
+    for (int j = 0; j < 16; ++j) {
+      const double lon = j * M_PI / 8.0;
+      const Eigen::Vector3d u(std::cos(lat) * std::cos(lon), std::cos(lat) * std::sin(lon),
+                              std::sin(lat));
+      Eigen::Vector3d local;
+      switch (s.geom.type) {
+        case GeomType::kSphere:
+          local = size[0] * u;
+          break;
+        case GeomType::kEllipsoid:
+          local = u.cwiseProduct(size);
+          break;
+        case GeomType::kCapsule:  // a sphere of the radius split at the equator by the length
+          local = size[0] * u + Eigen::Vector3d(0, 0, (i > 0 ? 1 : i < 0 ? -1 : 0) * size[1]);
+          break;
+        default:  // cylinder: its two rims
+          local = Eigen::Vector3d(size[0] * std::cos(lon), size[0] * std::sin(lon),
+                                  (i >= 0 ? 1 : -1) * size[1]);
+          break;
+      }
+      out.push_back(s.geom.pos + R * local);
+    }
+  }
+  return out;
+}
+
 }  // namespace
 
 Layout::Layout(Scene& scene, const Ground& ground, double x_min, double x_max, double y_min,
@@ -109,10 +145,11 @@ double Layout::RestShift(const std::vector<Solid>& group) const {
   return std::isfinite(shift) ? shift : 0.0;
 }
 
-void Layout::Place(const std::vector<Solid>& group) {
+void Layout::Place(const std::vector<Solid>& group, int structure) {
   for (const Solid& s : group) {
     const int index = static_cast<int>(solids_.size());
     solids_.push_back(s);
+    if (structure >= 0) structures_.at(structure).solids.push_back(index);
     scene_.geoms.push_back(s.geom);
     const Eigen::AlignedBox2d foot = Footprint(s.Bounds());
     const int i0 = static_cast<int>(std::floor(foot.min().x() / bin_));
@@ -125,11 +162,69 @@ void Layout::Place(const std::vector<Solid>& group) {
   }
 }
 
-double Layout::Drop(std::vector<Solid>& group) {
+double Layout::Drop(std::vector<Solid>& group, int structure) {
   const double shift = RestShift(group);
   for (Solid& s : group) s.Shift(shift);
-  Place(group);
+  Place(group, structure);
   return shift;
+}
+
+int Layout::AddStructure(StructureKind kind, const std::string& name) {
+  structures_.push_back({kind, name, {}, {}});
+  return static_cast<int>(structures_.size()) - 1;
+}
+
+void Layout::AddStructurePoints(int structure, const std::vector<Eigen::Vector3d>& points_W) {
+  std::vector<Eigen::Vector3d>& extra = structures_.at(structure).extra;
+  extra.insert(extra.end(), points_W.begin(), points_W.end());
+}
+
+std::vector<Structure> Layout::Structures() const {
+  std::vector<Structure> out;
+  for (const Tagged& tagged : structures_) {
+    std::vector<Eigen::Vector3d> points = tagged.extra;
+    for (int k : tagged.solids) {
+      const std::vector<Eigen::Vector3d> outline = OutlinePoints(solids_[k]);
+      points.insert(points.end(), outline.begin(), outline.end());
+    }
+    if (points.empty()) continue;
+    Structure s;
+    s.id = static_cast<int>(out.size());
+    s.kind = tagged.kind;
+    s.name = tagged.name;
+    std::vector<Eigen::Vector2d> xy;
+    s.top_height = -HUGE_VAL;
+    for (const Eigen::Vector3d& p : points) {
+      xy.push_back(p.head<2>());
+      s.top_height = std::max(s.top_height, p.z());
+    }
+    s.footprint = ConvexHull(std::move(xy));
+    MinimumEnclosingCircle(s.footprint, &s.centre, &s.radius);
+    s.ground_height = StreetHeight(s.footprint);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+double Layout::StreetHeight(const std::vector<Eigen::Vector2d>& footprint) const {
+  // the bare ground on a ring 0.5 m to 2 m outside the footprint, sampled every 0.25 m: the
+  // street beside it, under nothing that was placed (what a structure's height is measured from)
+  Eigen::AlignedBox2d box;
+  for (const Eigen::Vector2d& p : footprint) box.extend(p);
+  std::vector<double> heights;
+  const double step = 0.25, reach = 2.0;
+  for (double x = box.min().x() - reach; x <= box.max().x() + reach; x += step) {
+    for (double y = box.min().y() - reach; y <= box.max().y() + reach; y += step) {
+      if (!Inside(x, y)) continue;
+      const double d = DistanceToConvexPolygon(footprint, Eigen::Vector2d(x, y));
+      if (d >= 0.5 && d <= reach) heights.push_back(ground_.Height(x, y));
+    }
+  }
+  if (heights.empty()) {
+    for (const Eigen::Vector2d& p : footprint) heights.push_back(ground_.Height(p.x(), p.y()));
+  }
+  std::nth_element(heights.begin(), heights.begin() + heights.size() / 2, heights.end());
+  return heights[heights.size() / 2];
 }
 
 bool Layout::IsFree(const Eigen::Vector2d& centre, double radius, bool debris) const {

@@ -7,6 +7,7 @@
 #include "worlds/ground.h"
 #include "worlds/scene.h"
 #include "worlds/solid.h"
+#include "worlds/structure.h"
 
 namespace lander::worlds {
 
@@ -24,11 +25,20 @@ class Layout {
   // sampled over the group's footprint and at every corner of the group and of the solids below
   double RestShift(const std::vector<Solid>& group) const;
 
-  // adds the group to the scene and to the index as it is (shift it first)
-  void Place(const std::vector<Solid>& group);
+  // adds the group to the scene and to the index as it is (shift it first); with a structure id
+  // (AddStructure) its solids belong to that structure
+  void Place(const std::vector<Solid>& group, int structure = -1);
 
   // drops the group straight down onto what is below: RestShift, then Place. returns the shift
-  double Drop(std::vector<Solid>& group);
+  double Drop(std::vector<Solid>& group, int structure = -1);
+
+  // a new structure of the world; the solids placed with its id make it. returns the id
+  int AddStructure(StructureKind kind, const std::string& name);
+  // points in W that belong to a structure besides its solids (a heap's core in the ground)
+  void AddStructurePoints(int structure, const std::vector<Eigen::Vector3d>& points_W);
+  // the structures with at least one solid or point, renumbered from 0 in the order they were
+  // added: footprint (convex hull of their solids seen from above), top, the street around them
+  std::vector<Structure> Structures() const;
 
   // true when the disc is inside the area and clear of the reserved rectangles: all of them for
   // large objects, only the hard ones (the launch pad) for debris, which may heap on buildings
@@ -41,6 +51,7 @@ class Layout {
 
  private:
   std::vector<int> Near(const Eigen::AlignedBox2d& box) const;  // solid indices, deduplicated
+  double StreetHeight(const std::vector<Eigen::Vector2d>& footprint) const;
   int64_t Bin(int i, int j) const {
     return (static_cast<int64_t>(i) << 32) ^ static_cast<uint32_t>(j);
   }
@@ -56,6 +67,13 @@ class Layout {
   };
   std::vector<Reserved> reserved_;
   double bin_ = 1.0;  // m
+  struct Tagged {
+    StructureKind kind;
+    std::string name;
+    std::vector<int> solids;             // indices into solids_
+    std::vector<Eigen::Vector3d> extra;  // m, W
+  };
+  std::vector<Tagged> structures_;
 };
 
 }  // namespace lander::worlds

@@ -1,5 +1,6 @@
 #include "worlds/world_spec.h"
 
+#include <sstream>
 #include <stdexcept>
 
 #include "core/did_you_mean.h"
@@ -24,6 +25,70 @@ std::string Fraction(const char* name, double x) {
 
 std::string Count(const char* name, int n, int max) {
   if (n < 0 || n > max) return FieldError(name, n, "must be in [0, " + std::to_string(max) + "]");
+  return "";
+}
+
+// a range min..max, each in [lo, hi] of the unit, min <= max: "" or the message with the unit
+std::string UnitRange(const char* min_name, double min, const char* max_name, double max,
+                      double lo, double hi, const char* unit) {
+  std::ostringstream rule;
+  rule << "must be in [" << lo << ", " << hi << "] " << unit;
+  if (!std::isfinite(min) || min < lo || min > hi) return FieldError(min_name, min, rule.str());
+  if (!std::isfinite(max) || max < lo || max > hi) return FieldError(max_name, max, rule.str());
+  if (max < min) return FieldError(max_name, max, std::string("must be >= ") + min_name);
+  return "";
+}
+
+// the heaps' fields: each range in its unit, and the largest heap must fit the area beside the
+// launch pad
+std::string ValidatePiles(const WorldSpec& w) {
+  if (std::string e = Count("pile_count", w.pile_count, 20); !e.empty()) return e;
+  if (std::string e = UnitRange("pile_size_min", w.pile_size_min, "pile_size_max",
+                                w.pile_size_max, 2.0, 100.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  if (w.pile_count > 0 &&
+      w.pile_size_max + 2.0 * w.launch_pad_radius + 4.0 > std::min(w.size_x, w.size_y)) {
+    return FieldError("pile_size_max", w.pile_size_max,
+                      "m, must leave the launch pad and 2 m round a heap inside the area (<= the "
+                      "area's side - 2 launch_pad_radius - 4 m)");
+  }
+  if (std::string e = UnitRange("pile_height_min", w.pile_height_min, "pile_height_max",
+                                w.pile_height_max, 0.1, 20.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  const std::pair<const char*, double> densities[] = {{"pile_slab_density", w.pile_slab_density},
+                                                      {"pile_block_density", w.pile_block_density},
+                                                      {"pile_fine_density", w.pile_fine_density}};
+  for (const auto& [name, density] : densities) {
+    if (!IsNonNegative(density) || density > 1000.0) {
+      return FieldError(name, density, "must be in [0, 1000] per 100 m^2");
+    }
+  }
+  if (std::string e = UnitRange("pile_slab_size_min", w.pile_slab_size_min, "pile_slab_size_max",
+                                w.pile_slab_size_max, 0.2, 10.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = Fraction("pile_level_fraction", w.pile_level_fraction); !e.empty()) return e;
+  if (std::string e = UnitRange("pile_slab_tilt_min_deg", w.pile_slab_tilt_min_deg,
+                                "pile_slab_tilt_max_deg", w.pile_slab_tilt_max_deg, 0.0, 80.0,
+                                "deg");
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = UnitRange("pile_block_size_min", w.pile_block_size_min,
+                                "pile_block_size_max", w.pile_block_size_max, 0.05, 5.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = UnitRange("pile_fine_size_min", w.pile_fine_size_min, "pile_fine_size_max",
+                                w.pile_fine_size_max, 0.02, 2.0, "m");
+      !e.empty()) {
+    return e;
+  }
   return "";
 }
 
@@ -89,6 +154,27 @@ std::string WorldSpec::Validate() const {
   if (!IsPositive(wall_thickness) || wall_thickness > 2.0) {
     return FieldError("wall_thickness", wall_thickness, "must be in (0, 2]");
   }
+  if (!IsNonNegative(storey_height) || storey_height > 5.0) {
+    return FieldError("storey_height", storey_height, "must be in [0, 5] m");
+  }
+  if (std::string e = Fraction("building_standing_fraction", building_standing_fraction);
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = UnitRange("roof_height_min", roof_height_min, "roof_height_max",
+                                roof_height_max, 1.0, 50.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = UnitRange("parapet_height_min", parapet_height_min, "parapet_height_max",
+                                parapet_height_max, 0.0, 5.0, "m");
+      !e.empty()) {
+    return e;
+  }
+  if (!IsNonNegative(roof_debris_density) || roof_debris_density > 500.0) {
+    return FieldError("roof_debris_density", roof_debris_density, "must be in [0, 500] per 100 m^2");
+  }
+  if (std::string e = ValidatePiles(*this); !e.empty()) return e;
   if (!IsNonNegative(debris_density) || debris_density > 500.0) {
     return FieldError("debris_density", debris_density, "must be in [0, 500]");
   }
@@ -122,7 +208,7 @@ std::string WorldSpec::Validate() const {
 }
 
 std::vector<std::string> PresetNames() {
-  return {"collapsed_block", "rubble_field", "flat_control"};
+  return {"collapsed_block", "rubble_field", "flat_control", "debris_pile"};
 }
 
 WorldSpec Preset(const std::string& name) {
@@ -161,10 +247,31 @@ WorldSpec Preset(const std::string& name) {
     s.broken_wall_count = 0;
     return s;
   }
-  const std::string guess = DidYouMean(name, PresetNames());
+  if (name == "debris_pile") {
+    // two large heaps of slabs, blocks and fine debris on an open street with a little clutter:
+    // level patches a footprint wide are rare on the heaps (2 % to 15 % of a heap's ground
+    // truth is safe for the vehicle's footprint; worlds test DebrisPile.SafeFraction)
+    s.building_count = 0;
+    s.mound_density = 0.3;
+    s.mound_height_max = 0.6;
+    s.pile_count = 2;
+    s.debris_density = 3.0;
+    s.debris_clustering = 0.0;
+    s.debris_pile_density = 0.0;
+    s.debris_size_max = 0.8;
+    s.car_count = 3;
+    s.tree_count = 3;
+    s.pole_count = 4;
+    s.broken_wall_count = 3;
+    return s;
+  }
+  const std::vector<std::string> names = PresetNames();
+  const std::string guess = DidYouMean(name, names);
+  std::string list;
+  for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown world preset '" + name + "'" +
                               (guess.empty() ? "" : " (did you mean " + guess + "?)") +
-                              "; presets: collapsed_block, rubble_field, flat_control");
+                              "; presets: " + list);
 }
 
 }  // namespace lander::worlds

@@ -33,6 +33,17 @@ struct WorldSpec {
   double flat_slab_fraction = 0.4;  // share of top slabs that lie flat (tilt_min)
   double wall_height_max = 4.0;     // m, tallest standing wall remain
   double wall_thickness = 0.3;      // m
+  // m, crushed storeys: column stumps keep each pancaked slab about this far above what lies
+  // below it (0: the slabs lie on each other and on the ground)
+  double storey_height = 0.0;
+  // share of the buildings still standing: a body up to a flat roof with parapets round its edge
+  // and debris on it (the rest collapsed as above)
+  double building_standing_fraction = 0.0;
+  double roof_height_min = 4.0;      // m above the ground, range of a standing building's roof
+  double roof_height_max = 7.0;      // m
+  double parapet_height_min = 0.6;   // m above the roof, range of each side's parapet
+  double parapet_height_max = 1.2;   // m
+  double roof_debris_density = 20.0;  // pieces per 100 m^2 of roof
 
   // debris: random convex pieces settled onto what is below them
   double debris_density = 10.0;       // pieces per 100 m^2 of area
@@ -41,6 +52,28 @@ struct WorldSpec {
   double debris_clustering = 0.7;     // share of pieces heaped into piles (rest scattered)
   double debris_pile_density = 0.25;  // extra piles per 100 m^2 beside those at buildings
   double debris_pile_radius = 2.5;    // m, spread of a pile
+
+  // large heaps (the debris_pile preset): a core of rubble in the ground, irregular lumps on a
+  // cone, under slabs, blocks and fine debris dropped onto it. level patches a footprint wide
+  // are the tops of the slabs that came to rest nearly level and stayed clear of the debris
+  // that fell after them: pile_level_fraction and the densities set how rare they are
+  int pile_count = 0;                 // heaps (each placed away from the launch pad and the others)
+  double pile_size_min = 12.0;        // m, heap diameter range
+  double pile_size_max = 20.0;        // m
+  double pile_height_min = 2.5;       // m, height of the core above the street
+  double pile_height_max = 5.0;       // m
+  double pile_slab_density = 10.0;    // slabs per 100 m^2 of heap
+  double pile_slab_size_min = 1.5;    // m, longest side of a slab
+  double pile_slab_size_max = 4.0;    // m
+  double pile_level_fraction = 0.3;   // share of the slabs that come to rest within 2 deg of level
+  double pile_slab_tilt_min_deg = 5.0;   // deg, tilt range of the other slabs
+  double pile_slab_tilt_max_deg = 40.0;  // deg
+  double pile_block_density = 40.0;   // chipped blocks per 100 m^2 of heap
+  double pile_block_size_min = 0.3;   // m, longest side of a block
+  double pile_block_size_max = 1.2;   // m
+  double pile_fine_density = 120.0;   // fine debris pieces per 100 m^2 of heap
+  double pile_fine_size_min = 0.05;   // m, longest side of a fine piece
+  double pile_fine_size_max = 0.3;    // m
 
   // other clutter
   int car_count = 6;  // cars, many overturned
@@ -59,7 +92,7 @@ struct WorldSpec {
 
 // named starting points. throws std::invalid_argument naming the unknown preset (did you mean)
 WorldSpec Preset(const std::string& name);
-std::vector<std::string> PresetNames();  // collapsed_block, rubble_field, flat_control
+std::vector<std::string> PresetNames();  // collapsed_block, rubble_field, flat_control, debris_pile
 
 // applies "key=value" overrides (keys are the WorldSpec field names, e.g. "seed=3",
 // "slab_tilt_max_deg=20"). throws std::invalid_argument naming the key: unknown keys get a

@@ -61,10 +61,17 @@ bool ReturningToLaunch(const onboard::Telemetry& telemetry) {
           telemetry.state == MissionState::kLanding || telemetry.state == MissionState::kLanded);
 }
 
+// what the operator sends: a site id, a point, or for a designated structure its centre and
+// radius only (the footprint stays in ground truth)
 mission::OperatorCommand PlannedCommand(const scenario::PlannedTrigger& planned) {
   mission::OperatorCommand command;
   command.t = planned.time_s;
-  if (planned.site_id) {
+  if (planned.target) {
+    command.kind = mission::OperatorCommand::kLandOnStructure;
+    command.point_W = Eigen::Vector3d(planned.target->centre_W.x(), planned.target->centre_W.y(),
+                                      planned.target->ground_z);
+    command.radius = planned.target->radius;
+  } else if (planned.site_id) {
     command.kind = mission::OperatorCommand::kLandAtSite;
     command.site_id = *planned.site_id;
   } else {
@@ -83,6 +90,7 @@ Episode::Episode(const scenario::Scenario& scenario, worlds::World world)
   // the static geoms of the compiled model are the world; the vehicle moves and is left out
   ground_truth_ = std::make_unique<worlds::GroundTruth>(
       worlds::GroundTruth::FromModel(sim_->model(), world_.area, GraderTruthOptions(scenario_)));
+  ground_truth_->SetStructures(world_.structures);
   monitor_ =
       std::make_unique<LandingMonitor>(scenario_.success, scenario_.sim.vehicle, *ground_truth_);
   rig_ = std::make_unique<render::StereoRig>(sim_->model(), scenario_.sim.camera, scenario_.depth,
@@ -102,7 +110,9 @@ scoring::DetectionScore Episode::Detection() const {
 }
 
 LandingScore Episode::Score() const {
-  return ScoreLanding(monitor_->observation(), *ground_truth_, scenario_.success);
+  std::optional<int> target;
+  if (scenario_.planned && scenario_.planned->target) target = scenario_.planned->target->structure_id;
+  return ScoreLanding(monitor_->observation(), *ground_truth_, scenario_.success, target);
 }
 
 void Episode::StrikeDebugFault() const {

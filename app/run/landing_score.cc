@@ -47,6 +47,8 @@ const char* ToString(FailureReason reason) {
       return "protrusion";
     case FailureReason::kOffTarget:
       return "off_target";
+    case FailureReason::kOffStructure:
+      return "off_structure";
   }
   return "unknown";
 }
@@ -61,8 +63,11 @@ double TiltDeg(const Eigen::Quaterniond& q_W_B) {
 }
 
 LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth& truth,
-                          const SuccessCriteria& criteria) {
+                          const SuccessCriteria& criteria, std::optional<int> target_structure) {
   LandingScore score;
+  const worlds::Structure* structure =
+      target_structure ? truth.FindStructure(*target_structure) : nullptr;
+  if (structure) score.target_id = structure->id;
   if (o.target == TargetKind::kSite)
     score.site_gt_safe = truth.SafeAt(o.target_W.x(), o.target_W.y());
   if (o.touched_down) {
@@ -76,6 +81,11 @@ LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth
     score.slope_deg = truth.SlopeAt(rest.x(), rest.y());
     score.roughness_m = truth.RoughnessAt(rest.x(), rest.y());
     score.protrusion_m = truth.ProtrusionAt(rest.x(), rest.y());
+    if (structure) {
+      score.height_above_ground_m = rest.z() - structure->ground_height;
+      score.on_target = structure->Contains(rest.head<2>()) &&
+                        score.height_above_ground_m >= criteria.min_height_above_ground_m;
+    }
   }
   if (o.settled) score.tilt_deg = TiltDeg(o.settled_q_W_B);
 
@@ -142,6 +152,22 @@ LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth
                 Over(o.target == TargetKind::kLaunch ? "distance to the launch point"
                                                      : "distance to the chosen site",
                      score.touchdown_error_m, criteria.max_touchdown_error_m, "m"));
+  }
+  if (criteria.on_target && !score.on_target) {
+    char text[200];
+    if (!structure) {
+      std::snprintf(text, sizeof(text), "no designated structure to land on");
+    } else if (!structure->Contains(
+                   (o.settled ? o.settled_p_W : o.touchdown_p_W).head<2>())) {
+      std::snprintf(text, sizeof(text), "at rest outside the footprint of structure %d (%s)",
+                    structure->id, worlds::ToString(structure->kind));
+    } else {
+      std::snprintf(text, sizeof(text),
+                    "at rest %.2f m above the street round structure %d < %.2f m",
+                    score.height_above_ground_m, structure->id,
+                    criteria.min_height_above_ground_m);
+    }
+    return fail(FailureReason::kOffStructure, text);
   }
   score.success = true;
   score.reason = FailureReason::kNone;

@@ -29,6 +29,9 @@ enum class FailureReason {
   kProtrusion,       // something stands higher above that plane than the limit
   kRough,            // the ground truth strays from that plane (a gap, a drop) more than the limit
   kOffTarget,        // touched down farther from the landing target than the limit
+  // success.on_target: at rest outside the designated structure's footprint, or not high enough
+  // above the street round it. last: the landing itself was sound, the site was not on target
+  kOffStructure,
 };
 const char* ToString(FailureReason reason);
 // the run is void: an error of the simulation, not an outcome of the landing
@@ -95,6 +98,13 @@ struct LandingScore {
   double touchdown_error_m = kNaN;  // m, horizontal, touchdown to the landing target
   bool site_gt_safe = false;        // a chosen site is safe by the ground-truth safety map
   bool touchdown_gt_safe = false;   // the touchdown point is
+
+  // the designated structure (mission.trigger.target), -1 without one
+  int target_id = -1;
+  // the rest point (touchdown when it never settled) lies inside its footprint and at least
+  // success.min_height_above_ground above the street round it
+  bool on_target = false;
+  double height_above_ground_m = kNaN;  // m, of the feet at rest above that street
 };
 
 // angle (deg) between the body's z axis and the world's
@@ -102,8 +112,11 @@ double TiltDeg(const Eigen::Quaterniond& q_W_B);
 
 // scores one landing: a success when every criterion holds. the terrain is judged on `truth`,
 // whose safety maps must have been computed with the vehicle's footprint and these criteria's
-// thresholds (GraderTruthOptions). pure: same inputs, same score
+// thresholds (GraderTruthOptions); with target_structure (a worlds::Structure id of truth's) the
+// rest point is measured against that structure, and with criteria.on_target it must be on it.
+// pure: same inputs, same score
 LandingScore ScoreLanding(const LandingObservation& observation, const worlds::GroundTruth& truth,
-                          const SuccessCriteria& criteria);
+                          const SuccessCriteria& criteria,
+                          std::optional<int> target_structure = std::nullopt);
 
 }  // namespace lander::run

@@ -61,6 +61,10 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
   landing["touchdowns"] = o.touchdowns_after_landing;
   landing["motors_off_time_s"] = Number(o.motors_off_time);
   landing["crash_part"] = o.crash_contact ? Json(o.crash_part) : Json();
+  // the designated structure (null without one) and the rest point against it
+  landing["target_id"] = score.target_id >= 0 ? Json(score.target_id) : Json();
+  landing["on_target"] = score.target_id >= 0 ? Json(score.on_target) : Json();
+  landing["height_above_ground_m"] = Number(score.height_above_ground_m);
   result["landing"] = landing;
 
   const worlds::SafetyOptions& safety = episode.ground_truth().options().safety;

@@ -10,6 +10,7 @@ lander_add_module(scenario
     schema_docs.cc
     schema_keys.cc
     set_override.cc
+    structure_target.cc
     yaml_tree.cc
   DEPS lander::sim lander::render lander::worlds lander::onboard lander::perception
        yaml-cpp Eigen3::Eigen)

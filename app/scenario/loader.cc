@@ -12,7 +12,9 @@
 
 #include "app/scenario/schema.h"
 #include "app/scenario/set_override.h"
+#include "app/scenario/structure_target.h"
 #include "app/scenario/yaml_tree.h"
+#include "worlds/generator.h"
 #include "worlds/world_spec.h"
 
 namespace lander::scenario {
@@ -53,6 +55,8 @@ class Loader {
       ValidateRandomized(*seed);
       if (!diagnostics_->empty()) return std::nullopt;
     }
+    ResolveStructureTarget();
+    if (!diagnostics_->empty()) return std::nullopt;
     return draft_.scenario;
   }
 
@@ -181,10 +185,12 @@ class Loader {
     }
     s.planned.reset();
     if (s.trigger == TriggerKind::kPlanned) {
-      s.planned = PlannedTrigger{draft_.trigger_time, draft_.trigger_site, draft_.trigger_point};
+      s.planned = PlannedTrigger{draft_.trigger_time, draft_.trigger_site, draft_.trigger_point,
+                                 std::nullopt};
     } else if (s.trigger == TriggerKind::kCommsLoss) {
       s.sim.link.losses.push_back({draft_.trigger_time, kForever});
     }
+    DeriveTarget();
 
     // what the vehicle knows about itself follows the airframe unless given
     if (!draft_.given.count("control.mass")) s.onboard.control.mass = s.sim.vehicle.mass;
@@ -222,6 +228,82 @@ class Loader {
       resolve(draft_.mesh_file, "world.mesh.file", &s.world.mesh_path);
     } else if (s.world.kind == WorldSource::Kind::kMjcf) {
       resolve(draft_.mjcf_file, "world.mjcf.file", &s.world.mjcf_path);
+    }
+  }
+
+  // the designated structure: what goes with which kind; it is resolved against the world later
+  void DeriveTarget() {
+    Scenario& s = draft_.scenario;
+    const StructureTarget& target = draft_.target;
+    const std::string t = "mission.trigger.target.";
+    const bool index = draft_.given.count(t + "index") > 0;
+    const bool nearest = draft_.given.count(t + "nearest") > 0;
+    if (target.kind == TargetStructureKind::kNone) {
+      for (const char* key : {"index", "nearest"}) {
+        if (draft_.given.count(t + key)) {
+          Error(Where(t + key), "bad target: " + t + key + " needs " + t + "kind");
+        }
+      }
+    } else {
+      const std::string kind = std::string("mission.trigger.target.kind = ") + ToString(target.kind);
+      if (s.trigger != TriggerKind::kPlanned) {
+        Error(Where(t + "kind"), "bad target: " + kind +
+                                     ": a designated structure needs mission.trigger.kind: planned");
+      }
+      if (draft_.given.count("mission.trigger.site") || draft_.given.count("mission.trigger.point")) {
+        Error(Where(t + "kind"), "bad target: " + kind +
+                                     " excludes mission.trigger.site and mission.trigger.point");
+      }
+      if (target.kind == TargetStructureKind::kBuilding) {
+        if (!index) Error(Where(t + "kind"), "bad target: " + kind + " needs " + t + "index");
+        if (nearest) {
+          Error(Where(t + "nearest"),
+                "bad target: " + t + "nearest has no meaning for kind building (use " + t +
+                    "index)");
+        }
+        if (target.index < 0) {
+          Error(Where(t + "index"), "out of range: " + t + "index = " +
+                                        std::to_string(target.index) + ": must be >= 0");
+        }
+      } else {
+        if (!nearest) Error(Where(t + "kind"), "bad target: " + kind + " needs " + t + "nearest");
+        if (index) {
+          Error(Where(t + "index"),
+                "bad target: " + t + "index has no meaning for " + kind + " (use " + t +
+                    "nearest)");
+        }
+      }
+      if (s.planned) s.planned->target = target;
+    }
+    if (s.success.on_target && !(s.planned && s.planned->target)) {
+      Error(Where("success.on_target"),
+            "bad target: success.on_target needs a designated structure (mission.trigger.target)");
+    }
+  }
+
+  // the designated structure against the structures of the world (after randomize: the world
+  // seed may change them): generated worlds only
+  void ResolveStructureTarget() {
+    Scenario& s = draft_.scenario;
+    if (!s.planned || !s.planned->target) return;
+    const std::string at = "mission.trigger.target.kind";
+    if (s.world.kind != WorldSource::Kind::kPreset) {
+      Error(Where(at), std::string("bad target: mission.trigger.target: the world has no "
+                                   "structures (") +
+                           (s.world.kind == WorldSource::Kind::kMesh ? "an imported mesh, world.mesh"
+                                                                     : "an MJCF file, world.mjcf") +
+                           "): a designated structure needs a generated world (world.preset)");
+      return;
+    }
+    std::vector<worlds::Structure> structures;
+    try {
+      structures = worlds::GenerateStructures(s.world.spec);
+    } catch (const std::exception& e) {
+      Error(Where(at), std::string("bad target: the world cannot be generated: ") + e.what());
+      return;
+    }
+    if (std::optional<TargetProblem> problem = ResolveTarget(structures, *s.planned->target)) {
+      Error(Where(problem->key), problem->message);
     }
   }
 

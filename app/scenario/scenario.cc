@@ -25,6 +25,20 @@ const char* ToString(TriggerKind kind) {
   return "?";
 }
 
+const char* ToString(TargetStructureKind kind) {
+  switch (kind) {
+    case TargetStructureKind::kNone:
+      return "none";
+    case TargetStructureKind::kBuilding:
+      return "building";
+    case TargetStructureKind::kPile:
+      return "pile";
+    case TargetStructureKind::kAnyStructure:
+      return "any_structure";
+  }
+  return "?";
+}
+
 std::string SuccessCriteria::Validate() const {
   if (!IsPositive(max_slope_deg) || max_slope_deg >= 90.0) {
     return FieldError("max_slope_deg", max_slope_deg, "must be in (0, 90) deg");
@@ -50,6 +64,10 @@ std::string SuccessCriteria::Validate() const {
   if (!IsPositive(time_limit_s)) return FieldError("time_limit_s", time_limit_s, "must be > 0");
   if (!IsNonNegative(settle_time_s)) {
     return FieldError("settle_time_s", settle_time_s, "must be >= 0");
+  }
+  if (!IsNonNegative(min_height_above_ground_m) || min_height_above_ground_m > 100.0) {
+    return FieldError("min_height_above_ground_m", min_height_above_ground_m,
+                      "must be in [0, 100] m");
   }
   return "";
 }

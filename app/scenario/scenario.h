@@ -56,11 +56,35 @@ struct WorldSource {
 enum class TriggerKind { kNone, kPlanned, kLowBattery, kCommsLoss };
 const char* ToString(TriggerKind kind);
 
+// which structure the operator designates (mission.trigger.target)
+enum class TargetStructureKind {
+  kNone,          // no structure: a site id or a point
+  kBuilding,      // the index-th building from the launch point (0: the nearest)
+  kPile,          // the debris pile nearest a point
+  kAnyStructure,  // the structure of any kind nearest a point
+};
+const char* ToString(TargetStructureKind kind);
+
+// a designated structure, and what the simulator resolved it into from the world's ground truth:
+// the structure, and what a real operator would send the vehicle (a point and a radius)
+struct StructureTarget {
+  TargetStructureKind kind = TargetStructureKind::kNone;
+  int index = 0;                                      // kBuilding
+  Eigen::Vector2d nearest = Eigen::Vector2d::Zero();  // m, W, kPile and kAnyStructure
+  // resolved when the scenario is loaded (LoadScenario):
+  int structure_id = -1;                             // worlds::Structure::id
+  Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();  // m, its enclosing circle's centre
+  double ground_z = 0.0;                             // m, W z of the street round it
+  double radius = 0.0;                               // m, its footprint's enclosing circle
+};
+
 // the operator's planned landing signal; the sim side sends it (Onboard::OnOperator) at time_s
 struct PlannedTrigger {
   double time_s = 60.0;              // s, sim time the operator sends the command
   std::optional<int> site_id;        // land at the detected site with this id ...
   Eigen::Vector3d point_W{0, 0, 0};  // ... or (no id) at the detected site nearest this point, m
+  // ... or on this structure: the vehicle is sent its centre and radius only
+  std::optional<StructureTarget> target;
 };
 
 // when a run counts as a success (issues #7, #14). the terrain thresholds are judged on ground
@@ -75,6 +99,10 @@ struct SuccessCriteria {
   double max_touchdown_error_m = 1.0;  // m, horizontal distance from the landing target
   double time_limit_s = 300.0;         // s, sim time from start to motors off
   double settle_time_s = 2.0;          // s, after motors off before tilt is measured
+  // the rest position must lie inside the designated structure's ground-truth footprint
+  // (mission.trigger.target) and at least min_height_above_ground_m above the street round it
+  bool on_target = false;
+  double min_height_above_ground_m = 0.5;  // m
 
   std::string Validate() const;
 };

@@ -19,6 +19,7 @@ struct Draft {
   double trigger_time = 60.0;  // s
   std::optional<int> trigger_site;
   Eigen::Vector3d trigger_point = Eigen::Vector3d::Zero();  // m
+  StructureTarget target;  // mission.trigger.target (kind none: not given)
   double wind_speed = 0.0;                                  // m/s
   double wind_direction_deg = 0.0;                          // deg
   double wind_vertical = 0.0;                               // m/s

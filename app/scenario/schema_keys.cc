@@ -174,6 +174,21 @@ void DeclareWorld(Schema& s) {
   Add(s, "world.wall_height_max", F(scenario.world.spec.wall_height_max), "m", ">= 0",
       "tallest standing wall remain");
   Add(s, "world.wall_thickness", F(scenario.world.spec.wall_thickness), "m", "> 0", "");
+  Add(s, "world.storey_height", F(scenario.world.spec.storey_height), "m", "0..5",
+      "crushed storeys: column stumps keep each pancaked slab this far above what is below it "
+      "(0: the slabs lie on each other)");
+  Add(s, "world.building_standing_fraction", F(scenario.world.spec.building_standing_fraction), "",
+      "0..1", "share of buildings still standing: a flat roof with parapets and debris on it");
+  Add(s, "world.roof_height_min", F(scenario.world.spec.roof_height_min), "m", "1..50",
+      "roof height range of a standing building, above the ground");
+  Add(s, "world.roof_height_max", F(scenario.world.spec.roof_height_max), "m",
+      ">= roof_height_min, <= 50", "");
+  Add(s, "world.parapet_height_min", F(scenario.world.spec.parapet_height_min), "m", "0..5",
+      "parapet height range above the roof, per side (a side may have fallen)");
+  Add(s, "world.parapet_height_max", F(scenario.world.spec.parapet_height_max), "m",
+      ">= parapet_height_min, <= 5", "");
+  Add(s, "world.roof_debris_density", F(scenario.world.spec.roof_debris_density), "1/(100 m^2)",
+      "0..500", "debris pieces per 100 m^2 of a standing building's roof");
   Add(s, "world.debris_density", F(scenario.world.spec.debris_density), "1/(100 m^2)", ">= 0",
       "debris pieces per 100 m^2");
   Add(s, "world.debris_size_min", F(scenario.world.spec.debris_size_min), "m", "> 0",
@@ -186,6 +201,40 @@ void DeclareWorld(Schema& s) {
       ">= 0", "extra piles beside those at buildings");
   Add(s, "world.debris_pile_radius", F(scenario.world.spec.debris_pile_radius), "m", "> 0",
       "spread of a pile");
+  Add(s, "world.pile_count", F(scenario.world.spec.pile_count), "", "0..20",
+      "large heaps of slabs, blocks and fine debris (the debris_pile preset: 2)");
+  Add(s, "world.pile_size_min", F(scenario.world.spec.pile_size_min), "m", "2..100",
+      "heap diameter range");
+  Add(s, "world.pile_size_max", F(scenario.world.spec.pile_size_max), "m",
+      ">= pile_size_min, <= area side - 2 launch_pad_radius - 4", "");
+  Add(s, "world.pile_height_min", F(scenario.world.spec.pile_height_min), "m", "0.1..20",
+      "height range of a heap's core above the street");
+  Add(s, "world.pile_height_max", F(scenario.world.spec.pile_height_max), "m",
+      ">= pile_height_min, <= 20", "");
+  Add(s, "world.pile_slab_density", F(scenario.world.spec.pile_slab_density), "1/(100 m^2)",
+      "0..1000", "slabs per 100 m^2 of heap; the nearly level ones are the landing patches");
+  Add(s, "world.pile_slab_size_min", F(scenario.world.spec.pile_slab_size_min), "m", "0.2..10",
+      "slab size range (longest side)");
+  Add(s, "world.pile_slab_size_max", F(scenario.world.spec.pile_slab_size_max), "m",
+      ">= pile_slab_size_min, <= 10", "");
+  Add(s, "world.pile_level_fraction", F(scenario.world.spec.pile_level_fraction), "", "0..1",
+      "share of the slabs that come to rest within 2 deg of level");
+  Add(s, "world.pile_slab_tilt_min_deg", F(scenario.world.spec.pile_slab_tilt_min_deg), "deg",
+      "0..80", "tilt range of the other slabs");
+  Add(s, "world.pile_slab_tilt_max_deg", F(scenario.world.spec.pile_slab_tilt_max_deg), "deg",
+      ">= pile_slab_tilt_min_deg, <= 80", "");
+  Add(s, "world.pile_block_density", F(scenario.world.spec.pile_block_density), "1/(100 m^2)",
+      "0..1000", "chipped blocks per 100 m^2 of heap");
+  Add(s, "world.pile_block_size_min", F(scenario.world.spec.pile_block_size_min), "m", "0.05..5",
+      "block size range (longest side)");
+  Add(s, "world.pile_block_size_max", F(scenario.world.spec.pile_block_size_max), "m",
+      ">= pile_block_size_min, <= 5", "");
+  Add(s, "world.pile_fine_density", F(scenario.world.spec.pile_fine_density), "1/(100 m^2)",
+      "0..1000", "fine debris pieces per 100 m^2 of heap, dropped last (onto the slabs too)");
+  Add(s, "world.pile_fine_size_min", F(scenario.world.spec.pile_fine_size_min), "m", "0.02..2",
+      "fine debris size range (longest side)");
+  Add(s, "world.pile_fine_size_max", F(scenario.world.spec.pile_fine_size_max), "m",
+      ">= pile_fine_size_min, <= 2", "");
   Add(s, "world.car_count", F(scenario.world.spec.car_count), "", ">= 0", "cars, many overturned");
   Add(s, "world.car_overturned_fraction", F(scenario.world.spec.car_overturned_fraction), "",
       "0..1", "");
@@ -454,6 +503,9 @@ void DeclareDetector(Schema& s) {
       ">= 0", "");
   Add(s, x + "beta", F(scenario.onboard.perception.px4.beta), "", "0..1", "");
   Add(s, x + "warm_start", F(scenario.onboard.perception.px4.warm_start), "", "", "");
+  Add(s, "detector.min_views", F(scenario.onboard.perception.sites.min_views), "", ">= 1",
+      "a site is offered to the mission once its last min_views views (frames that judged it) "
+      "all found it safe; a later view that finds it unsafe withdraws it until then");
   const std::string c = "detector.sites.";
   Add(s, c + "dedup_distance", F(scenario.onboard.perception.sites.dedup_distance), "m",
       "(0, cluster_distance]", "");
@@ -490,7 +542,13 @@ void DeclareOnboard(Schema& s) {
 
   s.AddSection("planning", "RRT* + minimum-snap landing planner");
   Add(s, "planning.hover_height", F(scenario.onboard.planning.hover_height), "m", "> 0",
-      "above the site, where the vertical descent begins");
+      "above the site: the lowest height the vertical descent may begin at (the lowest from "
+      "which the descent is free in the OctoMap is taken)");
+  Add(s, "planning.max_hover_height", F(scenario.onboard.planning.max_hover_height), "m",
+      "hover_height..100", "above the site: the highest the vertical descent may begin at");
+  Add(s, "planning.descent_margin", F(scenario.onboard.planning.collision.descent_margin), "m",
+      "0..safety margin (0.3)",
+      "clearance beyond the vehicle's radius round the vertical descent column");
   Add(s, "planning.touchdown_height", F(scenario.onboard.planning.touchdown_height), "m", "> 0",
       "body origin above the site at the end");
   Add(s, "planning.descent_speed", F(scenario.onboard.planning.descent_speed), "m/s", "> 0", "");
@@ -536,6 +594,15 @@ void DeclareMission(Schema& s) {
       "plans tried before giving up on sites");
   Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
       "sites this close to one whose plan failed are not tried (0: only that site)");
+  Add(s, m + "structure.survey_margin", F(scenario.onboard.mission.structure_survey_margin), "m",
+      ">= 0",
+      "a designated structure's survey: its lanes this far inside the designated circle");
+  Add(s, m + "structure.height_band", F(scenario.onboard.mission.structure_height_band), "m",
+      "> 0",
+      "sites on a designated structure rank by height above the street in bands this tall, "
+      "then by score, then by distance from its centre");
+  Add(s, m + "structure.ground_ring", F(scenario.onboard.mission.structure_ground_ring), "m",
+      "> 0", "the street's height: the mapped surface on a ring this wide outside the circle");
   Add(s, m + "unhealthy_hover_time", F(scenario.onboard.mission.unhealthy_hover_time), "s", ">= 0",
       "");
   Add(s, m + "unhealthy_max_distance", F(scenario.onboard.mission.unhealthy_max_distance), "m",
@@ -567,6 +634,22 @@ void DeclareMission(Schema& s) {
       "state of charge below which the vehicle lands (always active)");
   Add(s, m + "trigger.timeout", F(scenario.onboard.mission.comms_loss_timeout), "s", "> 0",
       "with the link down before the comms-loss landing (always active)");
+  s.AddSection(m + "trigger.target",
+               "planned: the structure the operator designates. the simulator resolves it from "
+               "the world's ground truth and sends the vehicle its centre and enclosing radius "
+               "only; generated worlds only");
+  AddEnum<TargetStructureKind>(s, m + "trigger.target.kind", F(target.kind),
+                      {{"none", TargetStructureKind::kNone},
+                       {"building", TargetStructureKind::kBuilding},
+                       {"pile", TargetStructureKind::kPile},
+                       {"any_structure", TargetStructureKind::kAnyStructure}},
+                      "building: the target.index-th building from the launch point; pile: the "
+                      "debris pile nearest target.nearest; any_structure: the structure of any "
+                      "kind nearest target.nearest; none: no structure");
+  Add(s, m + "trigger.target.index", F(target.index), "", ">= 0, < buildings",
+      "building: 0 is the building nearest the launch point, 1 the next, ...");
+  Add(s, m + "trigger.target.nearest", F(target.nearest), "m", "finite",
+      "pile, any_structure: the W point (x, y) the structure nearest to is meant");
 }
 
 void DeclareScoring(Schema& s) {
@@ -591,6 +674,11 @@ void DeclareScoring(Schema& s) {
       "sim time from start to motors off");
   Add(s, "success.settle_time", F(scenario.success.settle_time_s), "s", ">= 0",
       "after motors off before tilt is measured");
+  Add(s, "success.on_target", F(scenario.success.on_target), "", "needs mission.trigger.target",
+      "at rest inside the designated structure's ground-truth footprint and at least "
+      "success.min_height_above_ground above the street round it (failure `off_structure`)");
+  Add(s, "success.min_height_above_ground", F(scenario.success.min_height_above_ground_m), "m",
+      "0..100", "with on_target: the feet at rest this high above the street round the structure");
 
   s.AddSection("outputs", "artifacts `lander run` writes besides result.json");
   Add(s, "outputs.costmaps", F(scenario.outputs.costmaps), "", "",

@@ -1,7 +1,11 @@
 #include "autonomy/mapping/occupancy_map.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <stdexcept>
+#include <vector>
 
 #include "core/validation.h"
 
@@ -86,6 +90,44 @@ bool OccupancyMap::IsClear(const Eigen::Vector3d& p_W, double radius, bool unkno
     }
   }
   return true;
+}
+
+double OccupancyMap::SurfaceHeight(const Eigen::Vector3d& centre_W, double r_in, double r_out,
+                                   double quantile) const {
+  const double res = options_.resolution;
+  // columns of finest leaves, keyed by their indices; a coarser leaf covers several
+  std::map<std::pair<int64_t, int64_t>, double> tops;
+  const octomap::point3d lo(static_cast<float>(centre_W.x() - r_out),
+                            static_cast<float>(centre_W.y() - r_out), -1000.0f);
+  const octomap::point3d hi(static_cast<float>(centre_W.x() + r_out),
+                            static_cast<float>(centre_W.y() + r_out), 1000.0f);
+  for (auto it = tree_->begin_leafs_bbx(lo, hi), end = tree_->end_leafs_bbx(); it != end; ++it) {
+    if (!tree_->isNodeOccupied(*it)) continue;
+    // the middle of the leaf: the surface lies anywhere in it, so the middle is off by at most
+    // half a leaf either way (its top would be high by up to a whole leaf)
+    const double size = it.getSize(), top = it.getZ();
+    const int n = std::max(1, static_cast<int>(std::lround(size / res)));
+    for (int a = 0; a < n; ++a) {
+      for (int b = 0; b < n; ++b) {
+        const double x = it.getX() - 0.5 * size + (a + 0.5) * res;
+        const double y = it.getY() - 0.5 * size + (b + 0.5) * res;
+        const double d = std::hypot(x - centre_W.x(), y - centre_W.y());
+        if (d < r_in || d > r_out) continue;
+        const std::pair<int64_t, int64_t> key(static_cast<int64_t>(std::floor(x / res)),
+                                              static_cast<int64_t>(std::floor(y / res)));
+        auto [at, inserted] = tops.emplace(key, top);
+        if (!inserted) at->second = std::max(at->second, top);
+      }
+    }
+  }
+  if (tops.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> z;
+  z.reserve(tops.size());
+  for (const auto& [key, top] : tops) z.push_back(top);
+  const size_t k = std::min(z.size() - 1, static_cast<size_t>(std::clamp(quantile, 0.0, 1.0) *
+                                                              static_cast<double>(z.size() - 1)));
+  std::nth_element(z.begin(), z.begin() + static_cast<long>(k), z.end());
+  return z[k];
 }
 
 void OccupancyMap::Save(const std::string& path) const {

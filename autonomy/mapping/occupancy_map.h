@@ -43,6 +43,12 @@ class OccupancyMap {
   // unless unknown_is_free
   bool IsClear(const Eigen::Vector3d& p_W, double radius, bool unknown_is_free) const;
 
+  // m, W z of the mapped surface on the horizontal ring r_in..r_out (m) about centre_W: the
+  // middle of the highest occupied leaf of each column of leaves there, and of those the given
+  // quantile (0: the lowest, 0.5 the median). NaN when no column there has an occupied leaf
+  double SurfaceHeight(const Eigen::Vector3d& centre_W, double r_in, double r_out,
+                       double quantile) const;
+
   // writes the maximum-likelihood tree as an OctoMap .bt file (octovis, binvox tools read it)
   void Save(const std::string& path) const;
 

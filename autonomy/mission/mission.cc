@@ -197,6 +197,7 @@ MissionCommand Mission::StepAligning(const MissionInput& in) {
 
 MissionCommand Mission::StepTakeoff(const MissionInput& in) {
   if (CheckSignals(in)) return EnterSelect(in, "");
+  if (structure_survey_pending_) return StartStructureSurvey(in);
   if (in.t >= takeoff_.end_time() &&
       (in.estimate.p_W - takeoff_.end_W()).norm() <= options_.arrival_tolerance) {
     return StartSurvey(
@@ -250,7 +251,20 @@ bool Mission::CheckSignals(const MissionInput& in) {
                      std::string(ToString(trigger_)) + " signal");
       continue;
     }
-    if (command.kind == OperatorCommand::kLandAtSite) {
+    if (command.kind == OperatorCommand::kLandOnStructure) {
+      if (!(command.radius > 0.0) || !command.point_W.allFinite()) {
+        Note(in.t, "operator designated a structure without a finite point and a radius > 0: "
+                   "ignored");
+        continue;
+      }
+      planned_site_id_.reset();
+      planned_point_W_ = command.point_W;
+      structure_radius_ = command.radius;
+      structure_survey_pending_ = true;
+      Raise(in.t, LandingTrigger::kPlanned,
+            "operator designated the structure within" + Format(" %.1f m of", command.radius) +
+                " " + Point(command.point_W) + ": survey it, then land on its top");
+    } else if (command.kind == OperatorCommand::kLandAtSite) {
       auto seen = seen_sites_W_.find(command.site_id);
       if (seen == seen_sites_W_.end()) {
         Note(in.t,
@@ -266,12 +280,20 @@ bool Mission::CheckSignals(const MissionInput& in) {
           "operator picked site " + std::to_string(command.site_id) + " at " + Point(seen->second));
     } else {
       planned_site_id_.reset();
+      structure_radius_.reset();
+      structure_survey_pending_ = structure_survey_active_ = false;
       planned_point_W_ = command.point_W;
       Raise(in.t, LandingTrigger::kPlanned,
             "operator asked for the site nearest " + Point(command.point_W));
     }
   }
   if (trigger_ == LandingTrigger::kNone) return false;
+  // a designated structure is surveyed whole before a site on it is chosen: the first site seen
+  // in the circle is seldom on its top
+  if (trigger_ == LandingTrigger::kPlanned &&
+      (structure_survey_pending_ || structure_survey_active_)) {
+    return false;
+  }
   if (!Rank(in).empty()) return true;
   if (!no_site_noted_) {
     Note(in.t, survey_done_ ? "no site known yet, and the survey is over"
@@ -292,6 +314,13 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
   }
   switch (trigger_) {
     case LandingTrigger::kPlanned: {
+      if (structure_radius_) {
+        std::vector<RankedSite> on = RankOnStructure(in.sites, planned_point_W_, *structure_radius_,
+                                                     StructureGround(in),
+                                                     options_.structure_height_band, excluded);
+        // nothing landable inside the circle: as near to the structure as there is
+        return on.empty() ? RankNearPoint(in.sites, planned_point_W_, excluded) : on;
+      }
       Eigen::Vector3d point = planned_point_W_;
       if (planned_site_id_) {  // the site may have moved as its cluster grew
         if (auto seen = seen_sites_W_.find(*planned_site_id_); seen != seen_sites_W_.end()) {
@@ -304,6 +333,21 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
       const double power = std::isfinite(battery_power_) && battery_power_ > 0.0
                                ? battery_power_
                                : options_.energy.hover_power;
+      if (structure_radius_) {
+        // the operator's structure is still the point of the flight: its cheapest site above
+        // the street, when it has one already
+        const double ground = StructureGround(in);
+        std::vector<perception::LandingSite> on;
+        for (const perception::LandingSite& site : in.sites) {
+          if ((site.p_W - planned_point_W_).head<2>().norm() <= *structure_radius_ &&
+              site.p_W.z() - ground >= options_.structure_height_band) {
+            on.push_back(site);
+          }
+        }
+        std::vector<RankedSite> ranked =
+            RankByEnergy(on, in.estimate.p_W, options_.energy, power, excluded);
+        if (!ranked.empty()) return ranked;
+      }
       return RankByEnergy(in.sites, in.estimate.p_W, options_.energy, power, excluded);
     }
     case LandingTrigger::kCommsLoss:
@@ -319,9 +363,52 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
   return {};
 }
 
+double Mission::StructureGround(const MissionInput& in) const {
+  const double r = structure_radius_.value_or(0.0);
+  double z = std::numeric_limits<double>::quiet_NaN();
+  if (services_.ground_height) {
+    z = services_.ground_height(planned_point_W_, r, r + options_.structure_ground_ring);
+  }
+  if (std::isfinite(z)) return z;
+  // no mapped street round it: the lowest site near the structure, else the launch point's
+  for (const perception::LandingSite& site : in.sites) {
+    if ((site.p_W - planned_point_W_).head<2>().norm() <= r + options_.structure_ground_ring &&
+        !(site.p_W.z() >= z)) {
+      z = site.p_W.z();
+    }
+  }
+  return std::isfinite(z) ? z : launch_W_.z();
+}
+
+MissionCommand Mission::StartStructureSurvey(const MissionInput& in) {
+  structure_survey_pending_ = false;
+  structure_survey_active_ = true;
+  const double z = launch_W_.z() + options_.survey_altitude;
+  const double half = std::max(1.0, *structure_radius_ - options_.structure_survey_margin);
+  const Eigen::Vector2d c = planned_point_W_.head<2>();
+  const std::vector<Eigen::Vector3d> corners =
+      LawnMowerCorners(c - Eigen::Vector2d(half, half), c + Eigen::Vector2d(half, half), z,
+                       options_.lane_spacing);
+  const Eigen::Vector3d p = in.estimate.p_W.allFinite() ? in.estimate.p_W : launch_W_;
+  survey_legs_.clear();
+  survey_legs_.push_back({Eigen::Vector3d(p.x(), p.y(), std::max(z, p.z())), options_.climb_speed});
+  survey_legs_.push_back({corners.front(), options_.transit_speed});
+  for (size_t i = 1; i < corners.size(); ++i) {
+    survey_legs_.push_back({corners[i], options_.survey_speed});
+  }
+  return StartSurvey(in, p,
+                     "survey the designated structure: " + std::to_string(corners.size() / 2) +
+                         Format(" lanes over %.1f m x %.1f m", 2 * half, 2 * half));
+}
+
 MissionCommand Mission::StepSurvey(const MissionInput& in) {
   if (!survey_done_ && in.t >= survey_.end_time()) survey_done_ = true;
+  if (structure_survey_active_ && survey_done_) {
+    structure_survey_active_ = false;
+    Note(in.t, "designated structure surveyed: choose a site on its top");
+  }
   if (CheckSignals(in)) return EnterSelect(in, "");
+  if (structure_survey_pending_) return StartStructureSurvey(in);
   if (!survey_done_) return Command(MissionCommand::Kind::kKeep);
   if (trigger_ != LandingTrigger::kNone) {
     return StartReturnToLaunch(

@@ -53,6 +53,11 @@ struct MissionServices {
   std::function<planning::LandingPlan(const msgs::StateEstimate& state,
                                       const Eigen::Vector3d& site_W)>
       plan;
+  // m, W z of the mapped surface round a designated structure: the lower quartile of the
+  // surface on the ring between r_in and r_out (m, horizontal) about centre_W; NaN where the
+  // map knows none. may be empty (the lowest site near the structure is taken instead)
+  std::function<double(const Eigen::Vector3d& centre_W, double r_in, double r_out)> ground_height =
+      nullptr;
 };
 
 // the mission state machine: take off, survey, then on a landing signal choose a site, plan,
@@ -103,6 +108,10 @@ class Mission {
   bool CheckSignals(const MissionInput& in);
   void Raise(double t, LandingTrigger trigger, const std::string& why);
   std::vector<RankedSite> Rank(const MissionInput& in) const;
+  // the lawn mower over the designated structure's circle, replacing what is left of the survey
+  MissionCommand StartStructureSurvey(const MissionInput& in);
+  // m, W z of the street round the designated structure (the map's, else the lowest site near)
+  double StructureGround(const MissionInput& in) const;
   bool Flying() const;
 
   MissionOptions options_;
@@ -124,6 +133,10 @@ class Mission {
   std::deque<OperatorCommand> operator_commands_;
   std::optional<int> planned_site_id_;  // kLandAtSite
   Eigen::Vector3d planned_point_W_ = Eigen::Vector3d::Zero();
+  // kLandOnStructure: the circle the structure stands in, and its survey
+  std::optional<double> structure_radius_;  // m, about planned_point_W_
+  bool structure_survey_pending_ = false;   // designated, its survey not begun
+  bool structure_survey_active_ = false;    // its survey being flown
   double state_of_charge_ = 1.0;
   double battery_power_ = std::numeric_limits<double>::quiet_NaN();    // W, last report
   double link_down_since_ = std::numeric_limits<double>::quiet_NaN();  // s, NaN while connected

@@ -60,6 +60,15 @@ std::string MissionOptions::Validate() const {
     return FieldError("failed_site_radius", failed_site_radius, "must be >= 0");
   }
   if (std::string e = Nested("energy", energy.Validate()); !e.empty()) return e;
+  if (!IsNonNegative(structure_survey_margin)) {
+    return FieldError("structure_survey_margin", structure_survey_margin, "must be >= 0 m");
+  }
+  if (!IsPositive(structure_height_band)) {
+    return FieldError("structure_height_band", structure_height_band, "must be > 0 m");
+  }
+  if (!IsPositive(structure_ground_ring)) {
+    return FieldError("structure_ground_ring", structure_ground_ring, "must be > 0 m");
+  }
   if (!IsNonNegative(unhealthy_hover_time)) {
     return FieldError("unhealthy_hover_time", unhealthy_hover_time, "must be >= 0");
   }

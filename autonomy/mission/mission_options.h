@@ -47,6 +47,18 @@ struct MissionOptions {
   double failed_site_radius = 2.0;
   EnergyModelOptions energy;  // the low-battery ranking
 
+  // a designated structure (OperatorCommand::kLandOnStructure): the vehicle flies a lawn mower
+  // over the designated circle at the survey altitude, its lanes this far inside the circle's
+  // edge (the camera sees beyond its path), at least over a 2 m square
+  double structure_survey_margin = 4.0;  // m, >= 0
+  // then it ranks the sites inside the circle by their height above the street round it (the
+  // structure's top first), in bands this tall; within a band by the detector's score, then by
+  // the distance from the circle's centre
+  double structure_height_band = 0.5;  // m, > 0
+  // the street's height: the lower quartile of the mapped surface on a ring this wide outside
+  // the circle (the services' ground_height); the lowest site near it when the map has none
+  double structure_ground_ring = 4.0;  // m, > 0
+
   // unhealthy estimate
   double unhealthy_hover_time = 3.0;  // s of hover once the estimate goes unhealthy
   // m, horizontal: sites farther than this are out of reach on a dead-reckoned estimate

@@ -37,11 +37,16 @@ struct OperatorCommand {
   enum Kind {
     kLandAtSite,     // land at the site with id site_id
     kLandNearPoint,  // land at the listed site nearest point_W (horizontally)
+    // land on the structure the operator points at: it stands within radius of point_W (what an
+    // operator knows of it: a centre and a size, never its outline). the vehicle surveys that
+    // circle, then lands on the structure's top
+    kLandOnStructure,
   };
   double t = 0.0;  // s, sim time the command was sent
   Kind kind = kLandAtSite;
   int site_id = 0;                                    // for kLandAtSite
-  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  // m, for kLandNearPoint
+  Eigen::Vector3d point_W = Eigen::Vector3d::Zero();  // m, for kLandNearPoint, kLandOnStructure
+  double radius = 0.0;                                // m, for kLandOnStructure, > 0
 };
 
 // one decision of the mission: a state change, or a choice made within a state (from == to)

@@ -62,6 +62,38 @@ std::vector<RankedSite> RankNearStation(const std::vector<perception::LandingSit
   });
 }
 
+std::vector<RankedSite> RankOnStructure(const std::vector<perception::LandingSite>& sites,
+                                        const Eigen::Vector3d& centre_W, double radius,
+                                        double ground_z, double band, const std::set<int>& tried) {
+  struct Key {
+    double band, score, distance;
+    int id;
+  };
+  std::vector<std::pair<Key, RankedSite>> keyed;
+  for (const perception::LandingSite& site : sites) {
+    if (tried.count(site.id)) continue;
+    const double distance = (site.p_W - centre_W).head<2>().norm();
+    if (distance > radius) continue;
+    const double height = site.p_W.z() - ground_z;
+    RankedSite r;
+    r.site = site;
+    r.cost = -height;
+    r.why = Format("%.2f m above the street", height) + Format(", score %.3f", site.mean_score) +
+            Format(", %.2f m from the structure's centre", distance);
+    keyed.push_back({{std::floor(height / band), site.mean_score, distance, site.id}, std::move(r)});
+  }
+  std::sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) {
+    const Key &x = a.first, &y = b.first;
+    if (x.band != y.band) return x.band > y.band;
+    if (x.score != y.score) return x.score > y.score;
+    if (x.distance != y.distance) return x.distance < y.distance;
+    return x.id < y.id;
+  });
+  std::vector<RankedSite> ranked;
+  for (auto& [key, r] : keyed) ranked.push_back(std::move(r));
+  return ranked;
+}
+
 std::vector<RankedSite> RankByScore(const std::vector<perception::LandingSite>& sites,
                                     const Eigen::Vector3d& p_W, double max_distance,
                                     const std::set<int>& tried) {

@@ -32,6 +32,12 @@ std::vector<RankedSite> RankByEnergy(const std::vector<perception::LandingSite>&
 std::vector<RankedSite> RankNearStation(const std::vector<perception::LandingSite>& sites,
                                         const Eigen::Vector3d& station_W,
                                         const std::set<int>& tried);
+// a designated structure within radius (m) of centre_W: the sites inside that circle, highest
+// above the street first (ground_z, m, W; heights in bands of band m), then by mean score, then
+// by horizontal distance from the centre
+std::vector<RankedSite> RankOnStructure(const std::vector<perception::LandingSite>& sites,
+                                        const Eigen::Vector3d& centre_W, double radius,
+                                        double ground_z, double band, const std::set<int>& tried);
 // best: the highest mean score among the sites within max_distance (horizontal, m) of p_W;
 // max_distance infinite for all sites
 std::vector<RankedSite> RankByScore(const std::vector<perception::LandingSite>& sites,

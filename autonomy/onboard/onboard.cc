@@ -59,6 +59,11 @@ Onboard::Onboard(const OnboardOptions& options, const Eigen::Vector3d& start_p_W
                mission::MissionServices{
                    [this](const msgs::StateEstimate& state, const Eigen::Vector3d& site_W) {
                      return planning::PlanLanding(map_.tree(), state, site_W, options_.planning);
+                   },
+                   // the street round a designated structure: the lower quartile of the surface
+                   // the map saw there (cars and debris on it stand above that)
+                   [this](const Eigen::Vector3d& centre_W, double r_in, double r_out) {
+                     return map_.SurfaceHeight(centre_W, r_in, r_out, 0.25);
                    }}) {}
 
 void Onboard::OnImu(const msgs::ImuSample& imu) { estimator_.OnImu(imu); }

@@ -2,15 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "autonomy/perception/steepness.h"
 
 namespace lander::perception {
 
 int ExtractDenseSites(const DenseSiteInputs& in, CellTable& cells, cv::Mat& candidate_mask,
-                      std::vector<DenseSite>& sites) {
+                      std::vector<DenseSite>& sites, PixelVerdicts* verdicts) {
   const int rows = in.decision->rows, cols = in.decision->cols;
   candidate_mask.create(rows, cols, CV_8U);
+  if (verdicts) {
+    verdicts->verdict.create(rows, cols, CV_8U);
+    verdicts->score.create(rows, cols, CV_32F);
+    verdicts->score.setTo(std::numeric_limits<float>::quiet_NaN());
+  }
   cells.Clear();
   sites.clear();
   const float threshold = static_cast<float>(in.threshold);
@@ -25,13 +31,24 @@ int ExtractDenseSites(const DenseSiteInputs& in, CellTable& cells, cv::Mat& cand
     const float* c = in.cos_tilt->ptr<float>(v);
     const float* p = in.points->ptr<float>(v);
     uint8_t* mask = candidate_mask.ptr<uint8_t>(v);
+    uint8_t* verdict = verdicts ? verdicts->verdict.ptr<uint8_t>(v) : nullptr;
+    float* score = verdicts ? verdicts->score.ptr<float>(v) : nullptr;
     const float border_v = static_cast<float>(std::min(v + 1, rows - v));
     for (int u = 0; u < cols; ++u) {
       const float radius = footprint / d[u];  // NaN depth: every test below is false
       const float border = std::min(border_v, static_cast<float>(std::min(u + 1, cols - u)));
-      const bool ok =
-          j[u] > threshold && c[u] >= in.min_cos_tilt && fl[u] >= radius && border >= radius;
+      const bool in_view = border >= radius;
+      const bool geometry_ok = c[u] >= in.min_cos_tilt && fl[u] >= radius;
+      const bool ok = j[u] > threshold && geometry_ok && in_view;
       mask[u] = ok ? 255 : 0;
+      if (verdict) {
+        const PixelVerdict judged = ok                                ? PixelVerdict::kSafe
+                                    : in_view && !geometry_ok && j[u] == j[u]
+                                        ? PixelVerdict::kUnsafe
+                                        : PixelVerdict::kUnjudged;
+        verdict[u] = static_cast<uint8_t>(judged);
+        if (ok) score[u] = j[u];
+      }
       if (!ok) continue;
       ++candidates;
       // world cell of the point, and how far (in cells) it is from that cell's centre

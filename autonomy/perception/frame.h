@@ -32,6 +32,19 @@ struct DenseSite {
   float clearance = 0.0f;  // m, free radius around it on the surface (distance to an edge)
 };
 
+// how the detector judged each pixel of a frame: the evidence the global list gathers over
+// frames (SiteMap::Observe)
+enum class PixelVerdict : uint8_t {
+  kUnjudged = 0,  // no valid depth, the footprint leaves the view, or nothing was decided there
+  kUnsafe = 1,    // the detector's safety tests reject a landing there (an edge within the
+                  // footprint, too steep; for PX4 no landable patch about it)
+  kSafe = 2,      // a candidate: every test passed
+};
+struct PixelVerdicts {
+  cv::Mat verdict;  // CV_8U PixelVerdict per pixel; empty when the detector gives none
+  cv::Mat score;    // CV_32F, the detector's score where kSafe (J for the paper's), NaN elsewhere
+};
+
 enum class FrameStatus {
   kOk,             // ran; the site list may still be empty
   kNoValidDepth,   // no pixel has depth inside [min_depth, max_depth]: no sites
@@ -51,6 +64,7 @@ struct FrameResult {
   FrameStatus status = FrameStatus::kOk;
   std::string message;
   std::vector<DenseSite> dense;  // candidates, one per world cell, in pixel raster order
+  PixelVerdicts verdicts;        // every pixel's verdict (copies: they outlive the next frame)
   int valid_pixels = 0;          // pixels with depth in range
   // px, side of the box the depth was averaged over for normals and edges (1: none, exact depth;
   // the paper detector on noisy depth, see surface_scale.h), and the slope noise it measured

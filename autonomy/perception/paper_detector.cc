@@ -73,6 +73,7 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
   timing.Add("final_map", watch.Lap(), Bytes(decision_));
 
   result.candidate_pixels = DetectDenseSites(input, geometry, result.dense);
+  result.verdicts = {verdicts_.verdict.clone(), verdicts_.score.clone()};
   timing.Add("dense_detection", watch.Lap(),
              Bytes(candidates_) + cells_.bytes() + result.dense.capacity() * sizeof(DenseSite));
 
@@ -198,7 +199,7 @@ int PaperDetector::DetectDenseSites(const FrameInput& input, const Geometry& geo
   dense_in.footprint_radius = input.footprint_radius;
   dense_in.min_cos_tilt = options_.reject_steeper ? min_cos_tilt_ : -2.0f;
   dense_in.cell_size = options_.dense_cell_size;
-  return ExtractDenseSites(dense_in, cells_, candidates_, dense);
+  return ExtractDenseSites(dense_in, cells_, candidates_, dense, &verdicts_);
 }
 
 // the frame in one line: what was found, and the scale used on noisy depth

@@ -65,6 +65,7 @@ class PaperDetector final : public Detector {
   cv::Mat quantised_, edges_, free_space_, j_fl_;
   cv::Mat points_, du_, dv_, cos_tilt_, j_n_;
   cv::Mat j_ec_, decision_, candidates_;
+  PixelVerdicts verdicts_;
   CellTable cells_;
 };
 

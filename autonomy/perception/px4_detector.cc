@@ -96,6 +96,7 @@ FrameResult Px4Detector::Detect(const FrameInput& input) {
   timing.Add("hysteresis", watch.Lap(), hysteresis_.size() * (sizeof(float) + 2));
 
   FindLandablePatches(input, result.dense);
+  result.verdicts = JudgePixels(input);
   result.candidate_pixels = static_cast<int>(result.dense.size());
   timing.Add("sites", watch.Lap(), result.dense.capacity() * sizeof(DenseSite));
 
@@ -146,6 +147,7 @@ int Px4Detector::BinPointCloud(const FrameInput& input) {
   const float lo = static_cast<float>(options_.min_depth),
               hi = static_cast<float>(options_.max_depth);
   int valid = 0;
+  pixel_cell_.assign(static_cast<size_t>(input.depth.rows) * input.depth.cols, -1);
   for (int v = 0; v < input.depth.rows; ++v) {
     const float* d = input.depth.ptr<float>(v);
     const double y = (v - k.cy) / k.fy;
@@ -157,6 +159,7 @@ int Px4Detector::BinPointCloud(const FrameInput& input) {
       const double ci = p.x() / cell, cj = p.y() / cell;
       if (!(ci > 0.0 && ci < n && cj > 0.0 && cj < n)) continue;  // isInsideGrid, strict
       const size_t c = At(static_cast<int>(ci), static_cast<int>(cj));
+      pixel_cell_[static_cast<size_t>(v) * input.depth.cols + u] = static_cast<int>(c);
       const float pz = static_cast<float>(p.z());
       const float seq = static_cast<float>(++count_[c]);
       const float prev_mean = mean_now_[c];
@@ -230,9 +233,10 @@ void Px4Detector::ApplyHysteresis() {
 
 // WaypointGenerator::evaluatePatch: a site at the centre of every circular patch
 // (hypot < r + 0.5) that is all landable
-void Px4Detector::FindLandablePatches(const FrameInput& input,
-                                      std::vector<DenseSite>& dense) const {
+void Px4Detector::FindLandablePatches(const FrameInput& input, std::vector<DenseSite>& dense) {
   const int n = n_;
+  patch_centre_.assign(static_cast<size_t>(n) * n, 0);
+  patch_score_.assign(static_cast<size_t>(n) * n, 0.0f);
   const double cell = options_.cell_size;
   const msgs::CameraIntrinsics& k = input.intrinsics;
   const int r = options_.smoothing_land_cell;
@@ -265,6 +269,8 @@ void Px4Detector::FindLandablePatches(const FrameInput& input,
       site.normal_W = Eigen::Vector3d(-gx, -gy, 1.0).normalized().cast<float>();
       site.slope_deg = static_cast<float>(std::atan(std::hypot(gx, gy)) * 180.0 / M_PI);
       site.score = cells > 0 ? h_sum / static_cast<float>(cells) : 0.0f;
+      patch_centre_[At(i, j)] = 1;
+      patch_score_[At(i, j)] = site.score;
       site.clearance = static_cast<float>((r + 0.5) * cell);
       const Eigen::Vector3d p_C = T_C_W * site.p_W;
       site.pixel = p_C.z() > 0.0 ? cv::Point2f(static_cast<float>(k.fx * p_C.x() / p_C.z() + k.cx),
@@ -273,6 +279,31 @@ void Px4Detector::FindLandablePatches(const FrameInput& input,
                                                std::numeric_limits<float>::quiet_NaN());
       dense.push_back(site);
     }
+}
+
+PixelVerdicts Px4Detector::JudgePixels(const FrameInput& input) const {
+  PixelVerdicts out;
+  out.verdict = cv::Mat::zeros(input.depth.rows, input.depth.cols, CV_8U);
+  out.score = cv::Mat(input.depth.rows, input.depth.cols, CV_32F,
+                      cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  for (int v = 0; v < input.depth.rows; ++v) {
+    uint8_t* verdict = out.verdict.ptr<uint8_t>(v);
+    float* score = out.score.ptr<float>(v);
+    for (int u = 0; u < input.depth.cols; ++u) {
+      const int c = pixel_cell_[static_cast<size_t>(v) * input.depth.cols + u];
+      if (c < 0 || count_[c] < options_.n_points_threshold) continue;
+      // a patch about a cell this near the grid's edge leaves the grid: never a centre, unjudged
+      const int i = c / n_, j = c % n_, r = options_.smoothing_land_cell;
+      if (i < r || j < r || i + r >= n_ || j + r >= n_) continue;
+      if (patch_centre_[c]) {
+        verdict[u] = static_cast<uint8_t>(PixelVerdict::kSafe);
+        score[u] = patch_score_[c];
+      } else {
+        verdict[u] = static_cast<uint8_t>(PixelVerdict::kUnsafe);
+      }
+    }
+  }
+  return out;
 }
 
 // display maps of the grid, north up

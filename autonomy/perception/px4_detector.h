@@ -42,7 +42,10 @@ class Px4Detector final : public Detector {
   void FilterOverFrames();
   void DecideLandable();
   void ApplyHysteresis();
-  void FindLandablePatches(const FrameInput& input, std::vector<DenseSite>& dense) const;
+  void FindLandablePatches(const FrameInput& input, std::vector<DenseSite>& dense);
+  // per pixel: safe where its cell is a landable patch's centre, unsafe where its cell had
+  // enough points this frame and is not, unjudged elsewhere
+  PixelVerdicts JudgePixels(const FrameInput& input) const;
   void KeepLayers(FrameResult& result) const;
   size_t At(int i, int j) const { return static_cast<size_t>(i) * n_ + j; }
 
@@ -59,6 +62,9 @@ class Px4Detector final : public Detector {
   std::vector<float> hysteresis_;          // filtered decision
   std::vector<uint8_t> hysteresis_seen_;
   std::vector<uint8_t> can_land_;
+  std::vector<uint8_t> patch_centre_;  // this frame's dense sites, by cell
+  std::vector<float> patch_score_;
+  std::vector<int> pixel_cell_;        // the cell each pixel's point fell in, -1 for none
 };
 
 }  // namespace lander::perception

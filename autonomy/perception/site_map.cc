@@ -80,7 +80,9 @@ void Union(std::vector<int>& parent, int a, int b) {
 
 struct SiteMap::Index {
   std::vector<GlobalSite> sites;
-  std::vector<int> parent;  // union-find over sites: single linkage, maintained as sites arrive
+  // union-find over the offered sites: single linkage, maintained as sites are confirmed
+  std::vector<int> parent;
+  bool relink = false;  // a site was withdrawn: the links no longer match the offered sites
   Cloud cloud{&sites};
   // 2^24 points at most: the dynamic index keeps log2 of that many sub-trees
   Tree tree{3, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16), size_t{1} << 24};
@@ -104,18 +106,13 @@ InsertResult SiteMap::Insert(const std::vector<DenseSite>& dense, int frame) {
   InsertResult result;
   result.offered = static_cast<int>(dense.size());
   const double radius2 = options_.dedup_distance * options_.dedup_distance;
-  // a hair above the squared thresholds so a pair exactly cluster_distance apart links
-  const double horizontal2 = options_.cluster_distance * options_.cluster_distance * (1.0 + 1e-9);
-  const double link_radius2 =
-      (horizontal2 + options_.cluster_dz * options_.cluster_dz) * (1.0 + 1e-9);
-  nanoflann::SearchParams params;
-  params.sorted = false;
   std::vector<GlobalSite>& sites = index_->sites;
   for (const DenseSite& d : dense) {
     NearestWithin nearest(radius2);
     index_->tree.findNeighbors(nearest, d.p_W.data(), nanoflann::SearchParams());
     if (nearest.found()) {
       ++sites[nearest.index()].observations;
+      View(static_cast<int>(nearest.index()), frame, true, d.score, nullptr);
       continue;
     }
     GlobalSite s;
@@ -129,19 +126,114 @@ InsertResult SiteMap::Insert(const std::vector<DenseSite>& dense, int frame) {
     s.frame = frame;
     sites.push_back(s);
     index_->parent.push_back(s.id);
-    // link it to every site within the clustering thresholds. single linkage never unlinks, so
-    // the clusters after each insert are exactly the threshold cut of the agglomerative
-    // dendrogram of the whole list; Cluster() then only aggregates
-    nanoflann::RadiusResultSet<double, size_t> links(link_radius2, index_->found);
-    index_->tree.findNeighbors(links, d.p_W.data(), params);
-    for (const auto& [j, dist2] : index_->found) {
-      const GlobalSite& other = sites[j];
-      if ((other.p_W.head<2>() - s.p_W.head<2>()).squaredNorm() <= horizontal2 &&
-          std::abs(other.p_W.z() - s.p_W.z()) <= options_.cluster_dz)
-        Union(index_->parent, s.id, static_cast<int>(j));
-    }
     index_->tree.addPoints(sites.size() - 1, sites.size() - 1);
+    View(s.id, frame, true, d.score, nullptr);
     ++result.added;
+  }
+  result.time = watch.Lap();
+  return result;
+}
+
+void SiteMap::View(int i, int frame, bool safe, float score, ObserveResult* result) {
+  GlobalSite& s = index_->sites[i];
+  if (s.last_view == frame) return;  // one view per frame
+  s.last_view = frame;
+  const bool was = s.offered;
+  if (safe) {
+    ++s.safe_views;
+    ++s.safe_streak;
+    if (std::isfinite(score)) {
+      // Welford's running mean and squared deviations
+      ++s.score_count;
+      const double delta = score - s.score_mean;
+      s.score_mean += delta / s.score_count;
+      s.score_m2 += delta * (score - s.score_mean);
+      s.score_min = s.score_count == 1 ? score : std::min(s.score_min, score);
+      s.score_max = s.score_count == 1 ? score : std::max(s.score_max, score);
+    }
+    if (s.safe_streak >= options_.min_views) s.offered = true;
+  } else {
+    ++s.unsafe_views;
+    s.safe_streak = 0;
+    if (options_.withdraw_unsafe) s.offered = false;
+  }
+  if (result) {
+    ++result->judged;
+    ++(safe ? result->safe : result->unsafe);
+  }
+  if (s.offered && !was) {
+    if (result) ++result->confirmed;
+    if (!index_->relink) LinkOffered(i);
+  } else if (was && !s.offered) {
+    if (result) ++result->withdrawn;
+    index_->relink = true;
+  }
+}
+
+void SiteMap::LinkOffered(int i) const {
+  // a hair above the squared thresholds so a pair exactly cluster_distance apart links
+  const double horizontal2 = options_.cluster_distance * options_.cluster_distance * (1.0 + 1e-9);
+  const double link_radius2 =
+      (horizontal2 + options_.cluster_dz * options_.cluster_dz) * (1.0 + 1e-9);
+  nanoflann::SearchParams params;
+  params.sorted = false;
+  const std::vector<GlobalSite>& sites = index_->sites;
+  const GlobalSite& s = sites[i];
+  // single linkage never unlinks, so with every confirmation linked to the offered sites near it
+  // the clusters are exactly the threshold cut of the agglomerative dendrogram of the offered
+  // sites; Cluster() then only aggregates
+  nanoflann::RadiusResultSet<double, size_t> links(link_radius2, index_->found);
+  index_->tree.findNeighbors(links, s.p_W.data(), params);
+  for (const auto& [j, dist2] : index_->found) {
+    const GlobalSite& other = sites[j];
+    if (!other.offered || static_cast<int>(j) == i) continue;
+    if ((other.p_W.head<2>() - s.p_W.head<2>()).squaredNorm() <= horizontal2 &&
+        std::abs(other.p_W.z() - s.p_W.z()) <= options_.cluster_dz)
+      Union(index_->parent, i, static_cast<int>(j));
+  }
+}
+
+void SiteMap::Relink() const {
+  std::vector<int>& parent = index_->parent;
+  for (size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  index_->relink = false;
+  for (size_t i = 0; i < index_->sites.size(); ++i) {
+    if (index_->sites[i].offered) LinkOffered(static_cast<int>(i));
+  }
+}
+
+ObserveResult SiteMap::Observe(const FrameView& view, int frame) {
+  Stopwatch watch;
+  ObserveResult result;
+  if (!view.depth || !view.verdicts || view.verdicts->verdict.empty()) {
+    result.time = watch.Lap();
+    return result;
+  }
+  const cv::Mat& depth = *view.depth;
+  const cv::Mat& verdict = view.verdicts->verdict;
+  const cv::Mat& score = view.verdicts->score;
+  const msgs::CameraIntrinsics& k = view.intrinsics;
+  const Eigen::Isometry3d T_C_W = view.T_W_C.inverse();
+  std::vector<GlobalSite>& sites = index_->sites;
+  for (size_t i = 0; i < sites.size(); ++i) {
+    if (sites[i].last_view == frame) continue;  // a dense site of this frame met it: safe
+    const Eigen::Vector3d p_C = T_C_W * sites[i].p_W;
+    if (!(p_C.z() > 0.0)) continue;
+    const int u = static_cast<int>(std::lround(k.fx * p_C.x() / p_C.z() + k.cx));
+    const int v = static_cast<int>(std::lround(k.fy * p_C.y() / p_C.z() + k.cy));
+    if (u < 0 || v < 0 || u >= verdict.cols || v >= verdict.rows) continue;
+    const PixelVerdict judged = static_cast<PixelVerdict>(verdict.at<uint8_t>(v, u));
+    if (judged == PixelVerdict::kUnjudged) continue;
+    // hidden behind something nearer (or the surface moved): this frame says nothing of it
+    const float d = depth.at<float>(v, u);
+    if (!(std::abs(d - p_C.z()) <=
+          options_.depth_tolerance + options_.depth_tolerance_ratio * p_C.z())) {
+      continue;
+    }
+    View(static_cast<int>(i), frame, judged == PixelVerdict::kSafe,
+         judged == PixelVerdict::kSafe ? score.at<float>(v, u)
+                                       : std::numeric_limits<float>::quiet_NaN(),
+         &result);
   }
   result.time = watch.Lap();
   return result;
@@ -156,13 +248,22 @@ ClusterResult SiteMap::Cluster() const {
     result.time = watch.Lap();
     return result;
   }
+  if (index_->relink) Relink();
   std::vector<int>& parent = index_->parent;
-  // members of each root, in id order (a counting sort: roots are ids)
+  // members of each root, in id order (a counting sort: roots are ids); the sites not offered
+  // belong to no cluster
   std::vector<int> root_of(static_cast<size_t>(n)), start(static_cast<size_t>(n) + 1, 0);
-  for (int i = 0; i < n; ++i) ++start[(root_of[i] = Find(parent, i)) + 1];
+  int offered = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!sites[i].offered) continue;
+    ++start[(root_of[i] = Find(parent, i)) + 1];
+    ++offered;
+  }
   for (int i = 0; i < n; ++i) start[i + 1] += start[i];
-  std::vector<int> order(static_cast<size_t>(n));
-  for (int i = 0; i < n; ++i) order[start[root_of[i]]++] = i;
+  std::vector<int> order(static_cast<size_t>(offered));
+  for (int i = 0; i < n; ++i) {
+    if (sites[i].offered) order[start[root_of[i]]++] = i;
+  }
 
   for (size_t begin = 0; begin < order.size();) {
     size_t end = begin;
@@ -179,7 +280,7 @@ ClusterResult SiteMap::Cluster() const {
         const GlobalSite& m = sites[order[k]];
         sum += m.p_W;
         normal += m.normal_W.cast<double>();
-        score += m.score;
+        score += m.score_count > 0 ? m.score_mean : m.score;
       }
       site.centroid_W = sum / members;
       site.mean_score = score / members;

@@ -1,10 +1,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cmath>
 #include <memory>
 #include <opencv2/core/types.hpp>
 #include <vector>
 
+#include "autonomy/msgs/stereo_frame.h"
 #include "autonomy/perception/frame.h"
 #include "autonomy/perception/site_map_options.h"
 #include "autonomy/perception/stage_timer.h"
@@ -22,6 +25,39 @@ struct GlobalSite {
   cv::Point2f pixel;       // in the frame it came from
   int frame = 0;           // the caller's frame number
   int observations = 1;    // 1 + the later dense sites that fell within dedup_distance of it
+
+  // the evidence of the frames that judged it (at most one view per frame)
+  int safe_views = 0;     // frames that found it safe
+  int unsafe_views = 0;   // frames that found it unsafe
+  int safe_streak = 0;    // safe views since the last unsafe one
+  int last_view = -1;     // the last frame that judged it
+  bool offered = false;   // confirmed (and not withdrawn since): clustered into landing sites
+  // the detector's score over its safe views: count, mean and sum of squared deviations
+  // (Welford), least and greatest
+  int score_count = 0;
+  double score_mean = 0.0, score_m2 = 0.0;
+  float score_min = 0.0f, score_max = 0.0f;
+  double ScoreStdDev() const {
+    return score_count > 1 ? std::sqrt(score_m2 / (score_count - 1)) : 0.0;
+  }
+};
+
+// one frame as the evidence sees it: where the camera was, the depth it measured and what the
+// detector made of each pixel
+struct FrameView {
+  const cv::Mat* depth = nullptr;  // CV_32F m, NaN invalid (the frame's own depth)
+  msgs::CameraIntrinsics intrinsics;
+  Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();
+  const PixelVerdicts* verdicts = nullptr;
+};
+
+struct ObserveResult {
+  int judged = 0;     // listed sites this frame judged
+  int safe = 0;       // of those, found safe
+  int unsafe = 0;     // found unsafe
+  int confirmed = 0;  // became offered
+  int withdrawn = 0;  // were offered and are no longer
+  Elapsed time;
 };
 
 // a sparse landing site: one cluster of the global list
@@ -41,7 +77,7 @@ struct LandingSite {
 };
 
 struct InsertResult {
-  int offered = 0;
+  int offered = 0;  // dense sites given
   int added = 0;
   Elapsed time;
 };
@@ -63,13 +99,21 @@ class SiteMap {
   SiteMap& operator=(const SiteMap&) = delete;
 
   // adds each dense site, in order, unless a listed one lies within dedup_distance (then that
-  // one's observation count grows). each added site is linked (union-find) to the listed sites
-  // within cluster_distance horizontally and cluster_dz vertically, found by the same k-d tree
+  // one's observation count grows). the site it added or met counts a safe view of this frame.
+  // a site that its views confirm is linked (union-find) to the offered sites within
+  // cluster_distance horizontally and cluster_dz vertically, found by the same k-d tree
   InsertResult Insert(const std::vector<DenseSite>& dense, int frame);
 
-  // the agglomerative clustering, single linkage on horizontal distance and z difference: the
-  // links made by Insert are exactly the threshold cut of the dendrogram of the whole list (single
-  // linkage never unlinks), so this only groups the members and reduces each cluster; O(n)
+  // the frame's view of every listed site Insert did not meet in it: projected into the image,
+  // judged by the verdict at its pixel where the depth there agrees with its own (else hidden,
+  // unjudged). call after Insert with the same frame number; a detector without verdicts leaves
+  // the dense sites as the only evidence
+  ObserveResult Observe(const FrameView& view, int frame);
+
+  // the agglomerative clustering of the offered sites, single linkage on horizontal distance and
+  // z difference: the links made as sites are confirmed are exactly the threshold cut of the
+  // dendrogram of the offered sites (single linkage never unlinks), so this only groups the
+  // members and reduces each cluster, O(n); after a withdrawal the links are made again
   ClusterResult Cluster() const;
 
   const std::vector<GlobalSite>& sites() const;
@@ -79,6 +123,13 @@ class SiteMap {
 
  private:
   struct Index;
+  // one frame's view of site i: counts it, confirms or withdraws it
+  void View(int i, int frame, bool safe, float score, ObserveResult* result);
+  // unions site i with the offered sites within the thresholds (the index is mutable state
+  // behind the pointer: Cluster() relinks from a const map)
+  void LinkOffered(int i) const;
+  void Relink() const;  // the links of the offered sites made again (after withdrawals)
+
   SiteMapOptions options_;
   std::unique_ptr<Index> index_;
 };

@@ -16,6 +16,15 @@ std::string SiteMapOptions::Validate() const {
   if (!IsNonNegative(centroid_tolerance))
     return FieldError("centroid_tolerance", centroid_tolerance, "must be >= 0");
   if (!IsNonNegative(snap_radius)) return FieldError("snap_radius", snap_radius, "must be >= 0");
+  if (min_views < 1 || min_views > 1000) {
+    return FieldError("min_views", min_views, "must be in [1, 1000] frames");
+  }
+  if (!IsNonNegative(depth_tolerance)) {
+    return FieldError("depth_tolerance", depth_tolerance, "must be >= 0 m");
+  }
+  if (!IsNonNegative(depth_tolerance_ratio)) {
+    return FieldError("depth_tolerance_ratio", depth_tolerance_ratio, "must be >= 0");
+  }
   return "";
 }
 

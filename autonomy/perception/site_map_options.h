@@ -27,6 +27,19 @@ struct SiteMapOptions {
   double centroid_tolerance = 0.20;  // m, >= 0
   double snap_radius = 0.25;         // m, >= 0
 
+  // evidence over frames (SiteMap::Observe): single frames of noisy depth cannot resolve 10-20 cm
+  // debris, so a listed site is offered to the clustering (and so to the mission) only once the
+  // last min_views frames that judged it all found it safe, and a view that finds it unsafe
+  // withdraws it (until min_views safe views in a row confirm it again). min_views 1 with
+  // withdraw_unsafe false offers every listed site, as the paper's single-frame list
+  int min_views = 3;            // >= 1
+  bool withdraw_unsafe = true;  // an unsafe view withdraws a confirmed site
+  // a frame judges a listed site only where the depth at the site's pixel agrees with the site's
+  // own depth to within depth_tolerance + depth_tolerance_ratio * depth: nearer, something
+  // stands in front of it
+  double depth_tolerance = 0.15;        // m, >= 0
+  double depth_tolerance_ratio = 0.03;  // >= 0
+
   std::string Validate() const;
 };
 

@@ -11,8 +11,10 @@ namespace lander::perception {
 struct PipelineResult {
   FrameResult frame;       // the detector's output for this frame
   InsertResult insert;     // what went into the global list
+  ObserveResult observe;   // the evidence this frame added to the listed sites
   ClusterResult clusters;  // the sparse landing sites after this frame
-  // the frame's stages, then global_list and clustering: one row each of the paper's Table I
+  // the frame's stages, then global_list (insert and evidence) and clustering: one row each of
+  // the paper's Table I
   StageTimes timing;
 };
 

@@ -11,6 +11,7 @@ target_include_directories(lander_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
 lander_add_module(planning
   SOURCES
     collision_checker.cc
+    descent_start.cc
     feasibility.cc
     landing_planner.cc
     minimum_snap.cc

@@ -22,6 +22,9 @@ std::string CollisionOptions::Validate() const {
   if (!IsPositive(motion_resolution)) {
     return FieldError("motion_resolution", motion_resolution, "must be > 0");
   }
+  if (!IsNonNegative(descent_margin) || descent_margin > safety_margin) {
+    return FieldError("descent_margin", descent_margin, "must be in [0, safety_margin] m");
+  }
   // a gap between two checks must stay inside the margin, or a thin obstacle slips through
   if (motion_resolution > 2.0 * safety_margin + 1e-12) {
     return FieldError("motion_resolution", motion_resolution, "must be <= 2 * safety_margin");
@@ -90,7 +93,7 @@ DescentCheck CollisionChecker::CheckDescent() const {
     return check;
   }
   const OccupancyGrid& grid = *grid_;
-  const double r = options_.ClearanceRadius();
+  const double r = options_.DescentClearanceRadius();
   const double bottom = site_W_.z() + options_.ground_tolerance;
   const double top = hover_W_.z() + r;
   const Eigen::Vector3i lo =

@@ -24,9 +24,13 @@ struct CollisionOptions {
   // boundary whose points reach just above it has that cell's top 0.53 m above the site
   double ground_tolerance = 0.6;
   double motion_resolution = 0.1;  // m, spacing of the state checks along a straight motion
+  // m, added to vehicle_radius round the vertical descent column, <= safety_margin: the slow
+  // descent holds its position over the site far tighter than the approach tracks its polynomial
+  double descent_margin = 0.15;
 
   std::string Validate() const;
   double ClearanceRadius() const { return vehicle_radius + safety_margin; }
+  double DescentClearanceRadius() const { return vehicle_radius + descent_margin; }
 };
 
 // the outcome of checking the vertical descent from the hover point to the site
@@ -49,8 +53,9 @@ class CollisionChecker {
   // every point of the straight segment: checked at most motion_resolution apart (the margin
   // covers the gaps), in longer steps where the distance transform proves the stretch clear
   bool IsMotionValid(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
-  // the descent column: a vertical cylinder of the clearance radius from the site (plus the
-  // ground tolerance) up to the hover point, free of occupied and unknown cells
+  // the descent column: a vertical cylinder of the descent clearance radius from the site (plus
+  // the ground tolerance) up to that radius above the hover point, free of occupied and unknown
+  // cells
   DescentCheck CheckDescent() const;
 
   // m, distance from p_W to the nearest occupied cell (exact below max_distance)

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
+#include "autonomy/planning/descent_start.h"
 #include "autonomy/planning/path_pruning.h"
 #include "core/validation.h"
 
@@ -75,6 +78,16 @@ LandingPlan Fail(LandingPlan plan, LandingPlanStatus status, std::string message
 
 std::string LandingPlannerOptions::Validate() const {
   if (!IsPositive(hover_height)) return FieldError("hover_height", hover_height, "must be > 0");
+  if (!std::isfinite(max_hover_height) || max_hover_height < hover_height ||
+      max_hover_height > 100.0) {
+    return FieldError("max_hover_height", max_hover_height, "must be in [hover_height, 100] m");
+  }
+  if (!IsPositive(hover_height_step)) {
+    return FieldError("hover_height_step", hover_height_step, "must be > 0 m");
+  }
+  if (max_approach_attempts < 1) {
+    return FieldError("max_approach_attempts", max_approach_attempts, "must be >= 1");
+  }
   if (!IsNonNegative(touchdown_height) || touchdown_height >= hover_height) {
     return FieldError("touchdown_height", touchdown_height, "must be >= 0 and < hover_height");
   }
@@ -137,55 +150,37 @@ std::string LandingPlanSummary::ToString() const {
   return out.str();
 }
 
-LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& state,
-                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options) {
-  const Clock::time_point begin = Clock::now();
+namespace {
+
+// the approach from the start to the hover point (RRT* unless the straight line is clear,
+// pruning, minimum snap with repairs) and the vertical descent onto the site, on the checker
+// whose goal is this hover point
+LandingPlan PlanVia(const CollisionChecker& checker, const msgs::StateEstimate& state,
+                    const Eigen::Vector3d& site_W, const Eigen::Vector3d& hover_W,
+                    const LandingPlannerOptions& options, Clock::time_point begin) {
   LandingPlan plan;
-  if (std::string error = options.Validate(); !error.empty()) {
-    return Fail(std::move(plan), LandingPlanStatus::kInvalidOptions, error, begin);
-  }
   const Eigen::Vector3d start_W = state.p_W;
-  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
-  plan.hover_W = site_W + options.hover_height * up;
-  const Eigen::Vector3d touchdown_W = site_W + options.touchdown_height * up;
-
-  // the search box, and a grid snapshot of the map around it (and the descent column) wide
-  // enough that a vehicle sphere anywhere in the box stays inside the grid
-  const double mh = options.bounds_margin_horizontal;
-  const Eigen::Vector3d search_min =
-      start_W.cwiseMin(plan.hover_W) - Eigen::Vector3d(mh, mh, options.bounds_margin_down);
-  const Eigen::Vector3d search_max =
-      start_W.cwiseMax(plan.hover_W) + Eigen::Vector3d(mh, mh, options.bounds_margin_up);
-  const double pad = options.collision.ClearanceRadius() + 2.0 * map.getResolution();
-  auto grid = std::make_shared<OccupancyGrid>(map, search_min.cwiseMin(site_W).array() - pad,
-                                              search_max.array() + pad);
-  CollisionChecker checker(grid, options.collision);
-  checker.SetGoal(plan.hover_W, site_W);
-
+  const Eigen::Vector3d touchdown_W = site_W + options.touchdown_height * Eigen::Vector3d::UnitZ();
+  plan.hover_W = hover_W;
   if (!checker.IsStateValid(start_W)) {
     return Fail(std::move(plan), LandingPlanStatus::kStartInvalid,
                 "the start is within " + std::to_string(options.collision.ClearanceRadius()) +
                     " m of an obstacle (or of unknown space where that blocks)",
                 begin);
   }
-  if (!checker.IsStateValid(plan.hover_W)) {
-    return Fail(std::move(plan), LandingPlanStatus::kGoalInvalid,
-                "the hover point " + std::to_string(options.hover_height) +
-                    " m above the site is within the clearance radius of an occupied or "
-                    "unknown cell",
-                begin);
-  }
-  if (const DescentCheck descent = checker.CheckDescent(); !descent.clear) {
-    return Fail(std::move(plan), LandingPlanStatus::kDescentBlocked, descent.message, begin);
-  }
+  const double mh = options.bounds_margin_horizontal;
+  const Eigen::Vector3d search_min =
+      start_W.cwiseMin(hover_W) - Eigen::Vector3d(mh, mh, options.bounds_margin_down);
+  const Eigen::Vector3d search_max =
+      start_W.cwiseMax(hover_W) + Eigen::Vector3d(mh, mh, options.bounds_margin_up);
 
   // the path: RRT* unless the straight line is already clear (the search and the pruning would
   // end there anyway)
-  if (checker.IsMotionValid(start_W, plan.hover_W)) {
-    plan.path_W = {start_W, plan.hover_W};
+  if (checker.IsMotionValid(start_W, hover_W)) {
+    plan.path_W = {start_W, hover_W};
   } else {
     const RrtStarResult search =
-        PlanRrtStar(checker, start_W, plan.hover_W, search_min, search_max, options.rrt);
+        PlanRrtStar(checker, start_W, hover_W, search_min, search_max, options.rrt);
     plan.summary.search_time = search.time;
     plan.summary.iterations = search.iterations;
     switch (search.status) {
@@ -254,8 +249,7 @@ LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& s
   }
   plan.summary.num_waypoints = int(plan.waypoints_W.size());
 
-  const MinimumSnapSolution descent =
-      DescentSegment(plan.hover_W, touchdown_W, options.descent_speed);
+  const MinimumSnapSolution descent = DescentSegment(hover_W, touchdown_W, options.descent_speed);
   if (!descent.ok) {
     return Fail(std::move(plan), LandingPlanStatus::kInfeasible, "descent: " + descent.message,
                 begin);
@@ -281,6 +275,79 @@ LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& s
   plan.status = LandingPlanStatus::kSuccess;
   plan.summary.planning_time = Seconds(begin);
   plan.message = plan.summary.ToString();
+  return plan;
+}
+
+// failures the hover point's height cannot mend
+bool HeightCannotHelp(LandingPlanStatus status) {
+  return status == LandingPlanStatus::kStartInvalid ||
+         status == LandingPlanStatus::kInvalidOptions || status == LandingPlanStatus::kInfeasible;
+}
+
+}  // namespace
+
+LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& state,
+                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options) {
+  const Clock::time_point begin = Clock::now();
+  LandingPlan plan;
+  if (std::string error = options.Validate(); !error.empty()) {
+    return Fail(std::move(plan), LandingPlanStatus::kInvalidOptions, error, begin);
+  }
+  const Eigen::Vector3d start_W = state.p_W;
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  plan.hover_W = site_W + options.hover_height * up;
+
+  // a grid snapshot of the map round every search box the range of hover points can give (and
+  // the descent column), wide enough that a vehicle sphere anywhere in them stays inside it
+  const double mh = options.bounds_margin_horizontal;
+  const Eigen::Vector3d lowest_W = site_W + options.hover_height * up;
+  const Eigen::Vector3d highest_W = site_W + options.max_hover_height * up;
+  const Eigen::Vector3d search_min =
+      start_W.cwiseMin(lowest_W) - Eigen::Vector3d(mh, mh, options.bounds_margin_down);
+  const Eigen::Vector3d search_max =
+      start_W.cwiseMax(highest_W) + Eigen::Vector3d(mh, mh, options.bounds_margin_up);
+  const double pad = options.collision.ClearanceRadius() + 2.0 * map.getResolution();
+  auto grid = std::make_shared<OccupancyGrid>(map, search_min.cwiseMin(site_W).array() - pad,
+                                              search_max.array() + pad);
+  CollisionChecker checker(grid, options.collision);
+
+  // the lowest height from which the vertical descent is free; should its approach fail, the
+  // next ones at least a metre higher (above the obstacles the approach met)
+  const DescentStarts starts = FindDescentStarts(checker, site_W, options.hover_height,
+                                                 options.max_hover_height,
+                                                 options.hover_height_step);
+  if (starts.heights.empty()) {
+    checker.SetGoal(plan.hover_W, site_W);
+    if (!checker.IsStateValid(start_W)) {
+      return Fail(std::move(plan), LandingPlanStatus::kStartInvalid,
+                  "the start is within " + std::to_string(options.collision.ClearanceRadius()) +
+                      " m of an obstacle (or of unknown space where that blocks)",
+                  begin);
+    }
+    return Fail(std::move(plan),
+                starts.descent_blocked ? LandingPlanStatus::kDescentBlocked
+                                       : LandingPlanStatus::kGoalInvalid,
+                starts.message, begin);
+  }
+  int attempts = 0;
+  double last_tried = -std::numeric_limits<double>::infinity();
+  for (const double h : starts.heights) {
+    if (h < last_tried + 1.0 - 1e-9) continue;
+    last_tried = h;
+    const Eigen::Vector3d hover_W = site_W + h * up;
+    checker.SetGoal(hover_W, site_W);
+    LandingPlan attempt = PlanVia(checker, state, site_W, hover_W, options, begin);
+    ++attempts;
+    if (attempt.status == LandingPlanStatus::kSuccess || HeightCannotHelp(attempt.status) ||
+        attempts >= options.max_approach_attempts) {
+      if (attempt.status != LandingPlanStatus::kSuccess && attempts > 1) {
+        attempt.message += " (descent starts tried: " + std::to_string(attempts) + ")";
+      }
+      return attempt;
+    }
+    plan = std::move(attempt);
+  }
+  plan.message += " (descent starts tried: " + std::to_string(attempts) + ")";
   return plan;
 }
 

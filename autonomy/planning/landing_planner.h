@@ -19,9 +19,16 @@ namespace lander::planning {
 
 // the landing trajectory of the paper's section III-D: RRT* on the OctoMap to a hover point
 // above the chosen site, line-of-sight pruning, minimum-snap polynomials through the waypoints
-// with optimised segment times, then a vertical descent onto the site.
+// with optimised segment times, then a vertical descent onto the site. the hover point is the
+// lowest from which the vertical descent is free in the map (descent_start.h): beside a parapet
+// or under unseen space a site may be reachable only by a descent from higher up
 struct LandingPlannerOptions {
-  double hover_height = 2.0;       // m, above the site, where the vertical descent begins
+  double hover_height = 2.0;       // m above the site: the lowest height the descent may begin at
+  double max_hover_height = 6.0;   // m above the site: the highest, >= hover_height
+  double hover_height_step = 0.25;  // m between the descent start heights tried
+  // descent starts whose approach is planned (each at least 1 m above the last that failed)
+  // before the plan fails
+  int max_approach_attempts = 3;
   double touchdown_height = 0.25;  // m, body origin above the site at the end (landing gear)
   double descent_speed = 0.5;      // m/s, peak speed of the vertical descent
   // the search box is the box of start, hover point and site grown by these margins
@@ -49,7 +56,7 @@ enum class LandingPlanStatus {
   kSuccess,
   kInvalidOptions,
   kStartInvalid,           // the vehicle's position collides or lies outside the map snapshot
-  kGoalInvalid,            // the hover point collides or is near unknown space
+  kGoalInvalid,            // every hover point in the range collides or is near unknown space
   kDescentBlocked,         // something occupied or unknown in the descent column
   kNoPath,                 // RRT* ran out of time or iterations without reaching the goal
   kTrajectoryInCollision,  // the polynomial still collides after max_collision_repairs

@@ -3,6 +3,7 @@ lander_add_test(mission_test LABEL mission
     leg_path_test.cc
     mission_test.cc
     options_test.cc
+    structure_mission_test.cc
   DEPS lander::mission lander::onboard)
 
 # the on-board stack closed around the simulator (rendering, ground-truth depth)

@@ -8,6 +8,7 @@ lander_add_test(perception_test LABEL perception
     options_test.cc
     paper_detector_test.cc
     px4_detector_test.cc
+    site_evidence_test.cc
     site_map_test.cc
   DEPS lander::perception lander::test_support opencv_imgproc)
 

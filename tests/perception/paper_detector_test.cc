@@ -127,8 +127,11 @@ TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
     for (const DenseSite& s : r.dense) EXPECT_GE(DistanceToBox(s.p_W, box), kFootprint - pixel_m);
   }
 
-  SitePipeline pipeline(PerceptionOptions{});
-  const PipelineResult p = pipeline.Process(in);
+  // the same frame as often as a site needs views to be offered (SiteMapOptions::min_views)
+  const PerceptionOptions options;
+  SitePipeline pipeline(options);
+  PipelineResult p;
+  for (int view = 0; view < options.sites.min_views; ++view) p = pipeline.Process(in);
   ASSERT_FALSE(p.clusters.sites.empty());
   for (const LandingSite& s : p.clusters.sites)
     EXPECT_GE(DistanceToBox(s.p_W, box), kFootprint - pixel_m) << "site " << s.id;

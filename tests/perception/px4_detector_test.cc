@@ -58,7 +58,11 @@ TEST(Px4Detector, SwapsInBehindTheSameInterface) {
   o.detector = DetectorKind::kPx4;
   SitePipeline pipeline(o);
   EXPECT_EQ(pipeline.detector().Name(), "px4");
-  const PipelineResult r = pipeline.Process(Frame({{test_support::Plane{}}, {}, {}}, {0, 0, 6.0}));
+  // as many views as a site needs to be offered (SiteMapOptions::min_views)
+  PipelineResult r;
+  for (int view = 0; view < o.sites.min_views; ++view) {
+    r = pipeline.Process(Frame({{test_support::Plane{}}, {}, {}}, {0, 0, 6.0}));
+  }
   ASSERT_EQ(r.frame.status, FrameStatus::kOk);
   ASSERT_EQ(r.clusters.sites.size(), 1u);
   EXPECT_NEAR(r.clusters.sites[0].p_W.head<2>().norm(), 0.0, 0.5);

@@ -21,6 +21,15 @@ DenseSite At(double x, double y, double z, float score = 0.9f) {
   return s;
 }
 
+// the paper's single-frame list: every inserted site offered at once and never withdrawn (the
+// evidence over frames has its own tests, site_evidence_test.cc)
+SiteMapOptions SingleFrame() {
+  SiteMapOptions options;
+  options.min_views = 1;
+  options.withdraw_unsafe = false;
+  return options;
+}
+
 // a square patch of side `side` centred on (cx, cy) with the given spacing
 std::vector<DenseSite> Patch(double cx, double cy, double z, double side, double spacing,
                              float score = 0.9f) {
@@ -43,6 +52,7 @@ TEST(SiteMap, TheSameSiteSeenInManyFramesStaysOneEntry) {
   }
   ASSERT_EQ(map.size(), 1u);
   EXPECT_EQ(map.sites()[0].observations, 50);
+  EXPECT_EQ(map.sites()[0].safe_views, 50);
   EXPECT_EQ(map.sites()[0].frame, 0);
 }
 
@@ -57,14 +67,16 @@ TEST(SiteMap, ManyFramesOfOnePlaneDoNotGrowTheList) {
     const PipelineResult r = pipeline.Process(in);
     ASSERT_EQ(r.frame.status, FrameStatus::kOk);
     if (frame == 0) after_first = pipeline.site_map().size();
-    ASSERT_EQ(r.clusters.sites.size(), 1u) << "one level plane is one landing site";
+    // offered once the plane's sites have had min_views views
+    const size_t expected = frame + 1 >= PerceptionOptions{}.sites.min_views ? 1u : 0u;
+    ASSERT_EQ(r.clusters.sites.size(), expected) << "one level plane is one landing site";
   }
   EXPECT_GT(after_first, 100u);
   EXPECT_LE(pipeline.site_map().size(), after_first + after_first / 10);
 }
 
 TEST(SiteMap, TwoGroupsTwoMetresApartGiveTwoSitesAtTheirCentroids) {
-  SiteMap map;
+  SiteMap map(SingleFrame());
   std::vector<DenseSite> dense = Patch(0.0, 0.0, 0.0, 1.2, 0.3);
   const std::vector<DenseSite> second = Patch(2.0, 0.0, 0.0, 1.2, 0.3, 0.8f);
   dense.insert(dense.end(), second.begin(), second.end());
@@ -82,7 +94,7 @@ TEST(SiteMap, TwoGroupsTwoMetresApartGiveTwoSitesAtTheirCentroids) {
 }
 
 TEST(SiteMap, AZStepSplitsOverlappingGroups) {
-  SiteMap map;  // sim preset: 0.01 m in z
+  SiteMap map(SingleFrame());  // sim preset: 0.01 m in z
   std::vector<DenseSite> dense = Patch(0, 0, 0.0, 1.2, 0.3);
   const std::vector<DenseSite> roof = Patch(1.35, 0, 0.5, 1.2, 0.3);
   dense.insert(dense.end(), roof.begin(), roof.end());
@@ -91,7 +103,7 @@ TEST(SiteMap, AZStepSplitsOverlappingGroups) {
 }
 
 TEST(SiteMap, ARingSnapsToAMemberInsteadOfItsEmptyCentre) {
-  SiteMap map;
+  SiteMap map(SingleFrame());
   std::vector<DenseSite> ring;
   for (int i = 0; i < 60; ++i) {
     const double a = 2 * M_PI * i / 60;
@@ -112,7 +124,7 @@ TEST(SiteMap, ARingSnapsToAMemberInsteadOfItsEmptyCentre) {
 }
 
 TEST(SiteMap, IdsAreStableAndOrderIsDeterministic) {
-  SiteMap a, b;
+  SiteMap a(SingleFrame()), b(SingleFrame());
   const std::vector<DenseSite> first = Patch(0, 0, 0, 1.2, 0.3);
   a.Insert(first, 0);
   b.Insert(first, 0);
@@ -137,7 +149,7 @@ TEST(SiteMap, IdsAreStableAndOrderIsDeterministic) {
 }
 
 TEST(SiteMap, MinMembersDropsSmallClusters) {
-  SiteMapOptions o;
+  SiteMapOptions o = SingleFrame();
   o.min_members = 3;
   SiteMap map(o);
   map.Insert({At(0, 0, 0), At(0.3, 0, 0), At(5, 5, 0)}, 0);

@@ -8,6 +8,7 @@ lander_add_test(planning_test LABEL planning
     polynomial_trajectory_test.cc
     rrt_star_test.cc
     time_allocation_test.cc
+    walled_roof_test.cc
   DEPS lander::planning lander::test_support octomap octomath)
 
 target_sources(lander_bench PRIVATE

@@ -79,11 +79,12 @@ TEST(CollisionChecker, DescentColumnSeesAPostBesideTheSite) {
   using Boxes = std::vector<Box>;
   const Boxes ground = {{{-10, -10, -1}, {10, 10, 0}}};
   Boxes with_post = ground;
-  with_post.push_back({{1.0, 0, 0}, {1.5, 0.5, 1.5}});  // 1.5 m post, 0.75 m beside the site
+  // 1.5 m post, 0.6 m beside the site: inside the descent clearance (0.5 + 0.15 m)
+  with_post.push_back({{1.0, 0, 0}, {1.5, 0.5, 1.5}});
   Boxes with_pebble = ground;
   with_pebble.push_back({{1.0, 0, 0}, {1.5, 0.5, 0.5}});  // within the ground tolerance
 
-  const Eigen::Vector3d site(0.25, 0.25, 0.0), hover = site + Eigen::Vector3d(0, 0, 2);
+  const Eigen::Vector3d site(0.4, 0.25, 0.0), hover = site + Eigen::Vector3d(0, 0, 2);
   for (const auto& [boxes, clear] :
        {std::pair{ground, true}, std::pair{with_post, false}, std::pair{with_pebble, true}}) {
     const octomap::OcTree tree = BuildScene(boxes, {-6, -6, -2}, {6, 6, 6});

@@ -1,5 +1,5 @@
 lander_add_test(scenario_tests LABEL scenario
-  SOURCES diagnostics_test.cc loader_test.cc randomize_test.cc fuzz_corpus_test.cc
+  SOURCES diagnostics_test.cc loader_test.cc randomize_test.cc fuzz_corpus_test.cc target_test.cc
   DEPS lander::scenario)
 target_compile_definitions(scenario_tests PRIVATE LANDER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

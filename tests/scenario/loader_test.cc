@@ -17,14 +17,19 @@ using ::testing::HasSubstr;
 
 const std::filesystem::path kScenarios = std::filesystem::path(LANDER_SOURCE_DIR) / "scenarios";
 
+// every scenario file shipped, the hard suite's folder included
 std::vector<std::filesystem::path> ShippedScenarios() {
   std::vector<std::filesystem::path> files;
-  for (const auto& entry : std::filesystem::directory_iterator(kScenarios)) {
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(kScenarios)) {
     if (entry.path().extension() == ".yaml") files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
 }
+
+const std::vector<std::string> kHardSuite = {"building_top",  "debris_pile",
+                                             "tilted_slabs",  "parapet_roof",
+                                             "pile_fine_debris_noisy", "low_battery_pile"};
 
 TEST(ScenarioLoader, EveryShippedScenarioValidates) {
   const std::vector<std::filesystem::path> files = ShippedScenarios();
@@ -32,6 +37,10 @@ TEST(ScenarioLoader, EveryShippedScenarioValidates) {
                            "low_battery", "comms_loss", "gps_dropout", "windy", "px4_baseline"}) {
     EXPECT_TRUE(std::filesystem::exists(kScenarios / (std::string(name) + ".yaml"))) << name;
   }
+  for (const std::string& name : kHardSuite) {
+    EXPECT_TRUE(std::filesystem::exists(kScenarios / "hard" / (name + ".yaml"))) << name;
+  }
+  EXPECT_GE(files.size(), 8u + kHardSuite.size());
   for (const std::filesystem::path& file : files) {
     const LoadResult plain = LoadScenario(file.string());
     EXPECT_TRUE(plain.ok()) << All(plain);
@@ -74,6 +83,38 @@ TEST(ScenarioLoader, ShippedScenariosAreWhatTheirNamesSay) {
   ASSERT_TRUE(sim.planned);
   EXPECT_EQ(sim.planned->time_s, 60.0);
   EXPECT_EQ(sim.planned->point_W, Eigen::Vector3d(3, 3, 0));
+}
+
+// the hard suite: each designates a structure and asks to land on it; each world has what its
+// name says
+TEST(ScenarioLoader, TheHardSuiteDesignatesStructuresAndLandsOnThem) {
+  for (const std::string& name : kHardSuite) {
+    const LoadResult r = LoadScenario((kScenarios / "hard" / (name + ".yaml")).string());
+    ASSERT_TRUE(r.ok()) << name << "\n" << All(r);
+    const Scenario& s = *r.scenario;
+    ASSERT_TRUE(s.planned && s.planned->target) << name;
+    EXPECT_GE(s.planned->target->structure_id, 0) << name;
+    EXPECT_GT(s.planned->target->radius, 2.0) << name;
+    EXPECT_TRUE(s.success.on_target) << name;
+    const bool noisy = name == "pile_fine_debris_noisy";
+    EXPECT_EQ(s.depth.depth_mode,
+              noisy ? render::DepthMode::kGroundTruthNoise : render::DepthMode::kGroundTruth)
+        << name;
+  }
+  const auto load = [](const std::string& name) {
+    return *LoadScenario((kScenarios / "hard" / (name + ".yaml")).string()).scenario;
+  };
+  const Scenario tilted = load("tilted_slabs");
+  EXPECT_EQ(tilted.world.spec.pile_slab_tilt_min_deg, 10.0);
+  EXPECT_EQ(tilted.world.spec.pile_slab_tilt_max_deg, 25.0);
+  EXPECT_EQ(load("parapet_roof").world.spec.building_standing_fraction, 1.0);
+  EXPECT_GT(load("building_top").world.spec.storey_height, 0.0);
+  const Scenario fine = load("pile_fine_debris_noisy");
+  EXPECT_EQ(fine.world.spec.pile_fine_size_min, 0.1);
+  EXPECT_EQ(fine.world.spec.pile_fine_size_max, 0.2);
+  EXPECT_EQ(load("debris_pile").world.preset, "debris_pile");
+  const Scenario battery = load("low_battery_pile");
+  EXPECT_GT(battery.sim.battery.initial_state_of_charge, battery.onboard.mission.low_battery_threshold);
 }
 
 TEST(ScenarioLoader, EmptyMappingGivesTheDefaultsAndTheyValidate) {

@@ -33,7 +33,24 @@ for command in validate "run --out $tmp/out"; do
     { echo "$command, broken mesh: exit $status"; cat "$tmp/err"; exit 1; }
   [ ! -e "$tmp/out" ] || { echo "$command wrote $tmp/out for a broken world"; exit 1; }
 done
-for f in "$root"/scenarios/*.yaml; do
+# a designated structure the world does not have: at its key, exit 2, for validate and run alike
+printf 'mission:\n  trigger:\n    target:\n      kind: building\n      index: 99\n' > "$tmp/target.yaml"
+rm -rf "$tmp/out"
+for command in validate "run --out $tmp/out"; do
+  "$lander" $command "$tmp/target.yaml" 2> "$tmp/err" > /dev/null
+  status=$?
+  [ "$status" -eq 2 ] && grep -q "^$tmp/target.yaml:5:14: bad target: .*index = 99: past the last building" "$tmp/err" ||
+    { echo "$command, target past the last building: exit $status"; cat "$tmp/err"; exit 1; }
+  [ ! -e "$tmp/out" ] && [ ! -e "$tmp/out.partial" ] ||
+    { echo "$command wrote $tmp/out for a bad target"; exit 1; }
+done
+printf 'world:\n  mesh:\n    file: bad.stl\nmission:\n  trigger:\n    target: {kind: pile, nearest: [0, 0]}\n' > "$tmp/mesh_target.yaml"
+printf 'solid x\nendsolid x\n' > "$tmp/bad.stl"
+"$lander" validate "$tmp/mesh_target.yaml" 2> "$tmp/err" > /dev/null
+status=$?
+[ "$status" -eq 2 ] && grep -q "mesh_target.yaml:6:.*the world has no structures" "$tmp/err" ||
+  { echo "validate, target in a mesh world: exit $status"; cat "$tmp/err"; exit 1; }
+for f in "$root"/scenarios/*.yaml "$root"/scenarios/hard/*.yaml; do
   out=$("$lander" validate "$f" --set wind.speed=2 --set detector=px4) ||
     { echo "$f: does not validate"; exit 1; }
   case "$out" in *": OK ("*) ;; *) echo "$f: no OK line: $out"; exit 1 ;; esac

@@ -337,3 +337,104 @@ TEST(LandingMonitor, ACrashEndsTheWatch) {
 
 }  // namespace
 }  // namespace lander::run
+
+namespace lander::run {
+namespace {
+
+// a 20 m x 20 m street at z = 0 with a flat 4 m x 2 m roof 1.5 m up, its footprint the known
+// rectangle [2, 6] x [1, 3], as a structure of the ground truth
+worlds::GroundTruth StreetWithARoof() {
+  worlds::MapFrame frame;
+  frame.x_min = -10.0;
+  frame.y_max = 10.0;
+  frame.cell = 0.05;
+  frame.rows = frame.cols = 400;
+  cv::Mat height(frame.rows, frame.cols, CV_32F, cv::Scalar(0.0f));
+  for (int r = 0; r < frame.rows; ++r)
+    for (int c = 0; c < frame.cols; ++c) {
+      const Eigen::Vector2d p = frame.CellCentre(r, c);
+      if (p.x() >= 2 && p.x() <= 6 && p.y() >= 1 && p.y() <= 3) height.at<float>(r, c) = 1.5f;
+    }
+  worlds::GroundTruth truth =
+      worlds::GroundTruth::FromHeightMap(height, frame, worlds::GroundTruthOptions{});
+  worlds::Structure roof;
+  roof.id = 0;
+  roof.kind = worlds::StructureKind::kBuilding;
+  roof.footprint = {{2, 1}, {6, 1}, {6, 3}, {2, 3}};
+  roof.top_height = 1.5;
+  roof.ground_height = 0.0;
+  worlds::MinimumEnclosingCircle(roof.footprint, &roof.centre, &roof.radius);
+  truth.SetStructures({roof});
+  return truth;
+}
+
+LandingObservation RestingAt(const Eigen::Vector3d& p) {
+  LandingObservation o;
+  o.target = TargetKind::kSite;
+  o.target_W = p;
+  o.touched_down = true;
+  o.touchdown_time = 50.0;
+  o.touchdown_p_W = p;
+  o.impact_speed = 0.3;
+  o.touchdowns_after_landing = 1;
+  o.motors_off_time = 51.0;
+  o.settled = true;
+  o.settled_p_W = p;
+  o.end_time = 53.0;
+  return o;
+}
+
+TEST(OnTarget, TheRestPointMustBeInsideTheFootprintAndAboveTheStreet) {
+  const worlds::GroundTruth truth = StreetWithARoof();
+  SuccessCriteria criteria;
+  criteria.on_target = true;
+  // on the roof: inside the rectangle, 1.5 m above the street
+  const LandingScore on = ScoreLanding(RestingAt({4.0, 2.0, 1.5}), truth, criteria, 0);
+  EXPECT_TRUE(on.success) << on.detail;
+  EXPECT_EQ(on.target_id, 0);
+  EXPECT_TRUE(on.on_target);
+  EXPECT_NEAR(on.height_above_ground_m, 1.5, 1e-12);
+  // on the street beside it, inside the enclosing circle (radius sqrt(5) about (4, 2)) but
+  // outside the rectangle: a sound landing off the structure
+  const LandingScore street = ScoreLanding(RestingAt({4.0, -0.1, 0.0}), truth, criteria, 0);
+  ASSERT_LT((Eigen::Vector2d(4.0, -0.1) - Eigen::Vector2d(4, 2)).norm(), std::sqrt(5.0));
+  EXPECT_FALSE(street.success);
+  EXPECT_EQ(street.reason, FailureReason::kOffStructure);
+  EXPECT_FALSE(street.on_target);
+  EXPECT_NE(street.detail.find("outside the footprint of structure 0"), std::string::npos)
+      << street.detail;
+  // inside the footprint but not high enough above the street (a ledge 0.3 m up)
+  const LandingScore low = ScoreLanding(RestingAt({4.0, 2.0, 0.3}), StreetWithARoof(), criteria, 0);
+  EXPECT_EQ(low.reason, FailureReason::kOffStructure);
+  EXPECT_NEAR(low.height_above_ground_m, 0.3, 1e-12);
+  EXPECT_NE(low.detail.find("0.30 m above the street"), std::string::npos) << low.detail;
+  criteria.min_height_above_ground_m = 0.25;
+  EXPECT_TRUE(ScoreLanding(RestingAt({4.0, 2.0, 0.3}), truth, criteria, 0).on_target);
+  // without the criterion the same landing on the street succeeds, and still says where it was
+  const LandingScore reported =
+      ScoreLanding(RestingAt({4.0, -0.1, 0.0}), truth, SuccessCriteria{}, 0);
+  EXPECT_TRUE(reported.success) << reported.detail;
+  EXPECT_EQ(reported.target_id, 0);
+  EXPECT_FALSE(reported.on_target);
+}
+
+// off_structure comes last: an unsafe rest or a landing far from its site is named for that
+TEST(OnTarget, OffStructureIsTheLastReason) {
+  const worlds::GroundTruth truth = StreetWithARoof();
+  SuccessCriteria criteria;
+  criteria.on_target = true;
+  LandingObservation far = RestingAt({-5.0, -5.0, 0.0});
+  far.target_W = Eigen::Vector3d(4, 2, 1.5);
+  EXPECT_EQ(ScoreLanding(far, truth, criteria, 0).reason, FailureReason::kOffTarget);
+  // on the roof's edge: the footprint straddles a 1.5 m drop, which the terrain tests name
+  const FailureReason edge = ScoreLanding(RestingAt({6.0, 2.0, 1.5}), truth, criteria, 0).reason;
+  EXPECT_TRUE(edge == FailureReason::kSlope || edge == FailureReason::kProtrusion ||
+              edge == FailureReason::kRough)
+      << ToString(edge);
+  EXPECT_STREQ(ToString(FailureReason::kOffStructure), "off_structure");
+  EXPECT_GT(static_cast<int>(FailureReason::kOffStructure),
+            static_cast<int>(FailureReason::kOffTarget));
+}
+
+}  // namespace
+}  // namespace lander::run

@@ -1,6 +1,8 @@
 // both landing-site detectors over rendered ground-truth depth, scored against the world's
-// ground truth: an analytic world first, then the three presets, whose table this prints.
-// reproduce: ctest -R DetectorPresets -V (label perception)
+// ground truth: an analytic world first, then the presets, whose table this prints, each site
+// list twice: the paper's single-frame list (every detected site offered at once: "1 view") and
+// the evidence over frames (a site offered after min_views safe views, withdrawn by an unsafe
+// one: "3 views", the default). reproduce: ctest -R DetectorPresets -V (label perception)
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,8 +34,10 @@ struct SurveyOptions {
 };
 
 struct SurveyResult {
-  DetectionScore paper;  // the paper's detector, options.preset
+  DetectionScore paper;  // the paper's detector, options.preset, evidence over frames
   DetectionScore px4;    // the PX4 safe landing planner baseline, same preset otherwise
+  DetectionScore paper_single, px4_single;  // the same with the single-frame list
+  int min_views = 0;                        // of the evidence
   int frames = 0;
   int paper_sites = 0, px4_sites = 0;
   double seen_fraction = 0.0;       // of the truth grid's cells
@@ -58,6 +62,13 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
   perception::PerceptionOptions px4_options = paper_options;
   px4_options.detector = perception::DetectorKind::kPx4;
   perception::SitePipeline paper(paper_options), px4(px4_options);
+  // the paper's list: every site of every frame, never withdrawn
+  perception::PerceptionOptions paper_single_options = paper_options, px4_single_options = px4_options;
+  for (perception::PerceptionOptions* o : {&paper_single_options, &px4_single_options}) {
+    o->sites.min_views = 1;
+    o->sites.withdraw_unsafe = false;
+  }
+  perception::SitePipeline paper_single(paper_single_options), px4_single(px4_single_options);
   SeenMask seen(grid, HeightGridFromTruth(truth));
 
   SurveyResult result;
@@ -76,6 +87,8 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
         input.footprint_radius = footprint;
         paper.Process(input);
         px4.Process(input);
+        paper_single.Process(input);
+        px4_single.Process(input);
         const MarkResult mark =
             seen.Mark(input.intrinsics, input.T_W_C, options.rig.d_min, options.rig.d_max);
         if (mark.status != ScoringStatus::kOk) throw std::runtime_error("survey: " + mark.message);
@@ -85,6 +98,10 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
   const std::vector<perception::LandingSite> px4_sites = px4.site_map().Cluster().sites;
   result.paper = ScoreDetection(paper_sites, grid, seen, footprint);
   result.px4 = ScoreDetection(px4_sites, grid, seen, footprint);
+  result.paper_single =
+      ScoreDetection(paper_single.site_map().Cluster().sites, grid, seen, footprint);
+  result.px4_single = ScoreDetection(px4_single.site_map().Cluster().sites, grid, seen, footprint);
+  result.min_views = paper_options.sites.min_views;
   result.paper_sites = static_cast<int>(paper_sites.size());
   result.px4_sites = static_cast<int>(px4_sites.size());
   result.seen_fraction = static_cast<double>(seen.SeenCells()) / grid.safe.total();
@@ -95,18 +112,32 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
   return result;
 }
 
+constexpr char kHeader[] =
+    "  | world           | det.  | views | precision | recall | sites | regions | seen |\n";
+
 void Print(const std::string& world, const SurveyResult& r) {
-  const auto row = [&](const char* detector, const DetectionScore& s) {
+  const auto row = [&](const char* detector, int views, const DetectionScore& s) {
     const perception::SiteEvaluation& e = s.evaluation;
     std::printf(
-        "  | %-15s | %-5s | %9.3f | %6.3f | %3d sites, %3d safe | %3d of %3d "
+        "  | %-15s | %-5s | %5d | %9.3f | %6.3f | %3d sites, %3d safe | %3d of %3d "
         "regions | seen %4.0f m^2, %4.1f%% safe |\n",
-        world.c_str(), detector, s.precision, s.recall, e.sites, e.safe_sites, e.regions_with_site,
-        e.safe_regions, s.seen_cells * s.cell_area,
+        world.c_str(), detector, views, s.precision, s.recall, e.sites, e.safe_sites,
+        e.regions_with_site, e.safe_regions, s.seen_cells * s.cell_area,
         100.0 * s.seen_safe_cells / std::max(1, s.seen_cells));
   };
-  row("paper", r.paper);
-  row("px4", r.px4);
+  row("paper", 1, r.paper_single);
+  row("paper", r.min_views, r.paper);
+  row("px4", 1, r.px4_single);
+  row("px4", r.min_views, r.px4);
+}
+
+// the survey of the presets: frames 3 m apart from 10 m, heading east, on lanes 12 m apart. each
+// frame sees 11.5 m along x and 15.4 m along y (the image's long side lies along the body's y),
+// so the seen ground stays connected where nothing hides it and each spot is in view of 3 to 4
+// frames of a lane: the evidence over frames has views to weigh
+std::vector<Eigen::Vector3d> PresetSurvey() {
+  return LawnMowerFrames(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
+                         3.0, 12.0, 10.0);
 }
 
 // one level 4 x 4 m slab with 4 x 4 m slabs tilted 30 and 25 degrees beside it, nothing below
@@ -124,9 +155,11 @@ sim::WorldMjcf OneFlatSlabAmongSteepOnes() {
 }
 
 TEST(DetectorPresets, OnlyTheLevelSlabAmongSteepOnesHoldsSites) {
+  // the same view three times: as many as the evidence asks for
+  const Eigen::Vector3d above(0.0, 0.0, 10.0);
   const SurveyResult r = Survey(OneFlatSlabAmongSteepOnes(),
                                 Eigen::AlignedBox2d(Eigen::Vector2d(-9, -7), Eigen::Vector2d(9, 8)),
-                                {Eigen::Vector3d(0.0, 0.0, 10.0)});
+                                {above, above, above});
   Print("one_level_slab", r);
   for (const DetectionScore* s : {&r.paper, &r.px4}) {
     ASSERT_EQ(s->status, ScoringStatus::kOk) << s->message;
@@ -139,21 +172,17 @@ TEST(DetectorPresets, OnlyTheLevelSlabAmongSteepOnesHoldsSites) {
 }
 
 TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
-  std::printf("  | world           | det.  | precision | recall | sites | regions | seen |\n");
+  std::printf("%s", kHeader);
   std::map<std::string, SurveyResult> results;
-  for (const char* name : {"collapsed_block", "rubble_field", "flat_control"}) {
+  for (const char* name : {"collapsed_block", "rubble_field", "flat_control", "debris_pile"}) {
     const worlds::World world = test_support::GenerateSurveyWorld({name, 1});
-    // 15 frames from 10 m, heading east; each sees 11.5 m along x and 15.4 m along y (the
-    // image's long side lies along the body's y), so frames 9 m and lanes 12 m apart overlap by
-    // more than a footprint: the seen ground stays connected where nothing hides it
     const SurveyResult r = Survey(
         world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
-        LawnMowerFrames(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
-                        9.0, 12.0, 10.0));
+        PresetSurvey());
     Print(name, r);
     ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;
     ASSERT_EQ(r.px4.status, ScoringStatus::kOk) << r.px4.message;
-    EXPECT_EQ(r.frames, 15);
+    EXPECT_EQ(r.frames, static_cast<int>(PresetSurvey().size()));
     EXPECT_GT(r.seen_fraction, 0.7) << name;  // 47.6 x 39.4 m of the 52 x 42 m grid, less shade
     for (const DetectionScore* s : {&r.paper, &r.px4}) {
       // every preset has open safe ground, and each detector finds some of it
@@ -178,19 +207,17 @@ TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
 // (gt_noise) with the "sim" preset, and semi-global matching of the rendered pair (stereo) with
 // the "real" preset, as in the shipped scenarios rubble_field and collapsed_block_stereo
 TEST(DetectorPresets, PrecisionAndRecallOnNoisyDepth) {
-  std::printf("  | world           | det.  | precision | recall | sites | regions | seen |\n");
+  std::printf("%s", kHeader);
   for (const auto& [mode, preset] : {std::pair{render::DepthMode::kGroundTruthNoise, "sim"},
                                      std::pair{render::DepthMode::kStereo, "real"}}) {
-    for (const char* name : {"collapsed_block", "rubble_field"}) {
+    for (const char* name : {"collapsed_block", "rubble_field", "debris_pile"}) {
       const worlds::World world = test_support::GenerateSurveyWorld({name, 1});
       SurveyOptions options;
       options.rig.depth_mode = mode;
       options.preset = preset;
       const SurveyResult r = Survey(
           world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
-          LawnMowerFrames(Eigen::AlignedBox2d(Eigen::Vector2d(-18, -12), Eigen::Vector2d(18, 12)),
-                          9.0, 12.0, 10.0),
-          options);
+          PresetSurvey(), options);
       const std::string label = std::string(name) + "/" + std::string(render::DepthModeName(mode));
       Print(label, r);
       ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;

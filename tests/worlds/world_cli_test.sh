@@ -30,11 +30,16 @@ expect_rejected garbage.obj --mesh "$work/garbage.obj"
 
 "$lander" world --preset flat_control --seed 1 --camera-pose 0,0,8,0.5 --out "$work/good" >/dev/null ||
   { echo "FAIL: good run"; failures=$((failures + 1)); }
-for f in world.xml gt_height.tiff gt_height.json gt_safety.png preview.png left.png right.png \
+for f in world.xml gt_height.tiff gt_height.json gt_safety.png gt_structures.json preview.png left.png right.png \
   depth_gt.tiff depth_stereo.tiff depth_gt.png depth_stereo.png; do
   [ -s "$work/good/$f" ] || { echo "FAIL: $f missing"; failures=$((failures + 1)); }
 done
 [ ! -e "$work/good.partial" ] || { echo "FAIL: partial folder left"; failures=$((failures + 1)); }
+# the structures the generator placed (flat_control keeps its cars, trees and poles), by id
+grep -q '"kind": "car"' "$work/good/gt_structures.json" &&
+  grep -q '"footprint"' "$work/good/gt_structures.json" &&
+  grep -q '"id": 0,' "$work/good/gt_structures.json" ||
+  { echo "FAIL: gt_structures.json lacks the structures"; failures=$((failures + 1)); }
 
 echo "$failures failures"
 [ "$failures" -eq 0 ]

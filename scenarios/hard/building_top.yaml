@@ -1,0 +1,53 @@
+# land on a collapsed building's top slab: the operator designates the building nearest the
+# launch point (what the vehicle is sent: its centre and the radius of its enclosing circle, no
+# outline). its slabs are pancaked on crushed storeys, the lower ones tilted, the top one level,
+# with broken walls round them that may stand above it; the vehicle must come to rest on the
+# building, at least 0.5 m above the street, not on the open street inside the circle.
+name: building_top
+description: hard suite - land on the designated collapsed building's top slab (gt depth)
+seed: 1
+
+world:
+  preset: collapsed_block
+  seed: 1
+  size_x: 36
+  size_y: 36
+  ground_cell: 0.2
+  building_count: 4
+  building_size_min: 8
+  building_size_max: 12
+  slab_count_max: 3
+  storey_height: 1.0
+  flat_slab_fraction: 1.0
+  wall_height_max: 3.5
+
+depth:
+  mode: gt
+  render:
+    shadows: false
+    reflections: false
+    skybox: false
+
+detector:
+  kind: paper
+  preset: sim
+
+mission:
+  survey:
+    altitude: 11
+  trigger:
+    kind: planned
+    time: 5
+    target:
+      kind: building
+      index: 0
+
+success:
+  on_target: true
+  min_height_above_ground: 0.5
+  time_limit: 300
+
+randomize:
+  world_seed: true
+  start_position: 1.0
+  start_yaw_deg: 180

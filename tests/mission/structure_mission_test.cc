@@ -1,0 +1,133 @@
+// the operator designates a structure (a point and a radius, nothing of its outline): the mission
+// surveys that circle, then lands on the structure's top; a low battery meanwhile lands at once,
+// on the structure when it knows a site there
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "autonomy/mission/mission.h"
+#include "tests/mission/scripted_mission.h"
+
+namespace lander::mission {
+namespace {
+
+using testing::ScriptedMission;
+using testing::Site;
+using testing::SmallSurvey;
+
+constexpr double kLongEnough = 600.0;  // s
+
+bool LogHas(const Mission& mission, const std::string& text) {
+  for (const DecisionLogEntry& e : mission.decisions()) {
+    if (e.reason.find(text) != std::string::npos) return true;
+  }
+  return false;
+}
+
+const DecisionLogEntry* ChoiceOf(const Mission& mission) {
+  for (const DecisionLogEntry& e : mission.decisions()) {
+    if (e.to == MissionState::kApproach) return &e;
+  }
+  return nullptr;
+}
+
+OperatorCommand Structure(double t, const Eigen::Vector3d& point, double radius) {
+  OperatorCommand command;
+  command.t = t;
+  command.kind = OperatorCommand::kLandOnStructure;
+  command.point_W = point;
+  command.radius = radius;
+  return command;
+}
+
+// a building 3 m high within 4 m of (20, 10): its top, a lower ledge with a better score, the
+// street inside the circle and beside it, and a taller car roof just outside the circle
+std::vector<perception::LandingSite> BuildingScene() {
+  return {Site(1, {20.5, 10.5, 3.0}, 0.75),  Site(2, {19.0, 9.5, 3.1}, 0.80),
+          Site(3, {21.0, 8.0, 1.2}, 0.95),   Site(4, {23.5, 12.0, 0.0}, 0.99),
+          Site(5, {14.0, 10.0, 0.0}, 0.90),  Site(6, {25.0, 10.0, 3.5}, 0.97)};
+}
+
+TEST(StructureMission, SurveysTheDesignatedCircleThenLandsOnTheTopByHeightThenScore) {
+  ScriptedMission run(SmallSurvey());
+  run.sites = BuildingScene();
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  run.Step();
+  EXPECT_EQ(run.mission().trigger(), LandingTrigger::kPlanned);
+  EXPECT_TRUE(LogHas(run.mission(), "survey the designated structure"));
+  // no site is chosen while the circle is surveyed, though sites inside it are known
+  bool over_structure = false;
+  while (run.mission().state() == MissionState::kSurvey && run.t() < kLongEnough) {
+    run.Step();
+    over_structure |= (run.p_W().head<2>() - Eigen::Vector2d(20, 10)).norm() < 1.5 &&
+                      std::abs(run.p_W().z() - SmallSurvey().survey_altitude) < 0.1;
+  }
+  EXPECT_TRUE(over_structure) << "the survey flew over the designated circle";
+  EXPECT_TRUE(LogHas(run.mission(), "designated structure surveyed"));
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  // the top (3.0 and 3.1 m: one 0.5 m band above the street at 0), then the better score: 2.
+  // not the ledge's better score, not the street, not the taller roof outside the circle
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  EXPECT_EQ(*run.mission().chosen_site_id(), 2);
+  const DecisionLogEntry* choice = ChoiceOf(run.mission());
+  ASSERT_NE(choice, nullptr);
+  EXPECT_NE(choice->reason.find("3.10 m above the street"), std::string::npos) << choice->reason;
+}
+
+TEST(StructureMission, TheNextSiteAfterAFailedPlanIsTheNextOnTheTop) {
+  MissionOptions options = SmallSurvey();
+  options.failed_site_radius = 0.5;
+  ScriptedMission run(options);
+  run.sites = BuildingScene();
+  run.failing_sites = {2};
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  EXPECT_EQ(*run.mission().chosen_site_id(), 1);  // the other top site, then the ledge
+}
+
+TEST(StructureMission, NothingInsideTheCircleLandsAsNearItAsThereIs) {
+  ScriptedMission run(SmallSurvey());
+  run.sites = {Site(5, {14.0, 10.0, 0.0}, 0.90), Site(7, {30.0, 10.0, 0.0}, 0.99)};
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  EXPECT_EQ(*run.mission().chosen_site_id(), 5);  // 6 m from the centre, 7 is 10 m
+}
+
+TEST(StructureMission, LowBatteryDuringItsSurveyLandsAtTheCheapestSiteOnTheStructure) {
+  ScriptedMission run(SmallSurvey());
+  run.sites = BuildingScene();
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  run.RunFor(5.0);
+  ASSERT_EQ(run.mission().state(), MissionState::kSurvey);
+  msgs::BatteryStatus battery;
+  battery.t = run.t();
+  battery.state_of_charge = 0.2;
+  battery.power = 300.0;
+  run.mission().OnBattery(battery);
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  EXPECT_EQ(run.mission().trigger(), LandingTrigger::kLowBattery);
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  // on the structure (inside the circle, a band above the street): 1, 2 or the ledge 3; the
+  // car roof outside (6) and the street (4, 5) are not
+  const int chosen = *run.mission().chosen_site_id();
+  EXPECT_TRUE(chosen == 1 || chosen == 2 || chosen == 3) << chosen;
+}
+
+TEST(StructureMission, ADesignationWithoutARadiusIsIgnored) {
+  ScriptedMission run(SmallSurvey());
+  run.sites = BuildingScene();
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 0.0));
+  run.RunFor(2.0);
+  EXPECT_EQ(run.mission().trigger(), LandingTrigger::kNone);
+  EXPECT_TRUE(LogHas(run.mission(), "without a finite point and a radius > 0: ignored"));
+}
+
+}  // namespace
+}  // namespace lander::mission
