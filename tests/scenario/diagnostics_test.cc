@@ -53,6 +53,8 @@ TEST(ScenarioDiagnostics, WrongType) {
   ExpectOne("detector: px5\n", "px5", "(did you mean px4?)");
   ExpectOne("wind: [1, 2]\n", "[1, 2]", "wind is a section: expected a mapping");
   ExpectOne("seed: -3\n", "-3", "expected a non-negative integer");
+  ExpectOne("success:\n  max_protrusion: .nan\n", ".nan", "expected a number, got '.nan'");
+  ExpectOne("success:\n  max_bounce_height: high\n", "high", "expected a number, got 'high'");
 }
 
 TEST(ScenarioDiagnostics, OutOfRangeFromTheOptionsValidate) {
@@ -63,6 +65,14 @@ TEST(ScenarioDiagnostics, OutOfRangeFromTheOptionsValidate) {
   ExpectOne("camera:\n  width: 8\n", "8", "out of range: camera.width = 8: must be in [16, 4096]");
   ExpectOne("world:\n  size_x: -4\n", "-4", "out of range: world.size_x = -4");
   ExpectOne("success:\n  max_slope_deg: 95\n", "95", "out of range: success.max_slope_deg = 95");
+  ExpectOne("success:\n  max_roughness: -0.1\n", "-0.1",
+            "out of range: success.max_roughness = -0.1: must be > 0");
+  ExpectOne("success:\n  max_protrusion: 0\n", "0",
+            "out of range: success.max_protrusion = 0: must be > 0");
+  ExpectOne("success:\n  max_bounce_height: -0.01\n", "-0.01",
+            "out of range: success.max_bounce_height = -0.01: must be >= 0");
+  ExpectOne("simulation:\n  max_contacts: 0\n", "0",
+            "out of range: simulation.max_contacts = 0: must be >= 1");
   ExpectOne("wind:\n  speed: -2\n", "-2", "out of range: wind.speed = -2");
   ExpectOne("mission:\n  survey:\n    max: [100, 5]\n", "[100, 5]", "outside the world");
 }
