@@ -28,6 +28,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(tinyxml2 REQUIRED)  # JUnit XML of lander mc
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 

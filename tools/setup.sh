@@ -18,8 +18,9 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # the scenario loader's libFuzzer target (-DLANDER_FUZZ=ON with clang)
   clang libclang-rt-14-dev
-  # Monte Carlo: shards across processes and hosts, the report rendered headless in its test
-  parallel chromium
+  # Monte Carlo: shards across processes and hosts, the report rendered headless in its test,
+  # JUnit XML written with tinyxml2 and checked against its schema with xmllint in the tests
+  parallel chromium libtinyxml2-dev libxml2-utils
 )
 
 missing=()

@@ -2,6 +2,7 @@
 add_library(lander_cli STATIC
   detect_command.cc
   fly_command.cc
+  mc_checks.cc
   mc_command.cc
   run_command.cc
   validate_command.cc

@@ -7,6 +7,7 @@
 #include <memory>
 #include <set>
 
+#include "app/cli/mc_checks.h"
 #include "app/montecarlo/batch.h"
 #include "app/run/grader.h"
 #include "app/run/world_source.h"
@@ -28,6 +29,7 @@ struct McArguments {
   std::string progress = "auto";
   std::vector<std::string> merge_dirs;
   std::string merge_out;
+  mc::CheckOptions merge_checks;
 };
 
 // the scenario's world (of the first variant at seed0) and its ground-truth safety map, with the
@@ -65,7 +67,8 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
 }
 
 int RunMc(McArguments& args, CLI::App* merge) {
-  if (merge->parsed()) return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop);
+  if (merge->parsed())
+    return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop, args.merge_checks);
 
   mc::BatchOptions& batch = args.batch;
   std::string error;
@@ -152,6 +155,7 @@ Command AddMcCommand(CLI::App& app) {
                   "auto (a bar on a terminal, lines elsewhere), bar or lines")
       ->check(CLI::IsMember({"auto", "bar", "lines"}))
       ->capture_default_str();
+  AddCheckOptions(cmd, &b.checks);
   // internal: the program run as `PROGRAM run SCENARIO --seed N --out DIR ...` (tests use a fake)
   cmd->add_option("--episode-command", b.episode_command)->group("");
 
@@ -161,8 +165,12 @@ Command AddMcCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   merge->add_option("--out", args->merge_out, "output directory")->required();
+  AddCheckOptions(merge, &args->merge_checks);
+  const Command compare = AddMcCompareCommand(cmd);
 
-  return {cmd, [args, merge] { return RunMc(*args, merge); }};
+  return {cmd, [args, merge, compare] {
+            return compare.app->parsed() ? compare.run() : RunMc(*args, merge);
+          }};
 }
 
 }  // namespace lander::cli

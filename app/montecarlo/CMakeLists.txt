@@ -1,10 +1,17 @@
 lander_add_module(montecarlo
   SOURCES
+    baseline.cc
     batch.cc
     batch_options.cc
     batch_plan.cc
+    check_options.cc
+    check_report.cc
+    checks.cc
+    compare_batches.cc
     episode_pool.cc
     episode_record.cc
+    gate.cc
+    junit.cc
     plot_axes.cc
     plots.cc
     progress.cc
@@ -13,4 +20,4 @@ lander_add_module(montecarlo
     statistics.cc
     summary.cc
   DEPS lander::core lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc
-    opencv_imgcodecs)
+    opencv_imgcodecs tinyxml2::tinyxml2)

@@ -9,6 +9,7 @@
 #include <map>
 #include <set>
 
+#include "app/montecarlo/checks.h"
 #include "app/montecarlo/episode_pool.h"
 #include "app/montecarlo/episode_record.h"
 #include "app/montecarlo/progress.h"
@@ -50,30 +51,19 @@ int BadInput(const std::string& message) {
   return 2;
 }
 
-std::optional<Manifest> ReadManifest(const fs::path& path, std::string* error) {
-  std::ifstream in(path);
-  if (!in) {
-    *error = path.string() + ": cannot read (not a lander mc batch directory?)";
-    return std::nullopt;
-  }
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  std::string why;
-  std::optional<Manifest> m = j.is_discarded() ? std::nullopt : Manifest::FromJson(j, &why);
-  if (!m) *error = path.string() + ": not a batch manifest" + (why.empty() ? "" : ": " + why);
-  return m;
-}
-
 bool InBatch(const Manifest& manifest, const EpisodeKey& key) {
   return key.seed >= manifest.seed0 &&
          key.seed - manifest.seed0 < static_cast<uint64_t>(manifest.runs) &&
          InShard(key.seed, manifest.seed0, manifest.shard);
 }
 
-// summary.json, summary.md, plots and report.html from the sorted records
-void WriteOutputs(const Manifest& manifest, const std::vector<nlohmann::json>& records,
-                  const std::optional<SessionTiming>& session, const BackdropProvider& provider,
-                  const fs::path& out) {
-  const nlohmann::json summary = Summarize(manifest, records, session);
+// summary.json, summary.md, plots and report.html from the sorted records, then the checks;
+// returns the exit status of the checks
+int WriteOutputs(const Manifest& manifest, const std::vector<nlohmann::json>& records,
+                 const std::optional<SessionTiming>& session, const BackdropProvider& provider,
+                 const fs::path& out, const Checks& checks) {
+  nlohmann::json summary = Summarize(manifest, records, session);
+  checks.AddTo(manifest, records, &summary);
   WriteFileAtomically(out / "summary.json", summary.dump(2) + "\n");
   WriteFileAtomically(out / "summary.md", SummaryMarkdown(summary));
   std::optional<SafetyBackdrop> backdrop;
@@ -105,9 +95,23 @@ void WriteOutputs(const Manifest& manifest, const std::vector<nlohmann::json>& r
   }
   std::printf("lander mc: wrote %s (results.jsonl, summary.json, summary.md, report.html)\n",
               out.c_str());
+  return checks.Finish(manifest, records, summary, out, "lander mc");
 }
 
 }  // namespace
+
+std::optional<Manifest> ReadManifest(const fs::path& path, std::string* error) {
+  std::ifstream in(path);
+  if (!in) {
+    *error = path.string() + ": cannot read (not a lander mc batch directory?)";
+    return std::nullopt;
+  }
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  std::string why;
+  std::optional<Manifest> m = j.is_discarded() ? std::nullopt : Manifest::FromJson(j, &why);
+  if (!m) *error = path.string() + ": not a batch manifest" + (why.empty() ? "" : ": " + why);
+  return m;
+}
 
 std::vector<nlohmann::json> SortedRecords(const Manifest& manifest,
                                           const std::vector<nlohmann::json>& records) {
@@ -144,6 +148,11 @@ int RunBatch(const BatchOptions& options, const BackdropProvider& backdrop) {
                       " describes another batch (scenario, seed0, --set, --compare/--sweep or "
                       "--shard differ)");
   }
+  // a bad gate or baseline stops the batch before it runs anything
+  std::string checks_error;
+  const std::optional<Checks> checks =
+      Checks::Prepare(options.checks, manifest, out, &checks_error);
+  if (!checks) return BadInput(checks_error);
 
   LoadedResults loaded = LoadResults(results_path);
   if (!loaded.error.empty()) return BadInput(loaded.error);
@@ -246,14 +255,15 @@ int RunBatch(const BatchOptions& options, const BackdropProvider& backdrop) {
   WriteFileAtomically(results_path, ResultsText(records));
   std::error_code ignored;
   if (fs::is_empty(out / "episodes", ignored)) fs::remove(out / "episodes", ignored);
-  WriteOutputs(manifest, records, session, backdrop, out);
-  return 0;
+  return WriteOutputs(manifest, records, session, backdrop, out, *checks);
 }
 
 int MergeBatches(const std::vector<std::string>& dirs, const std::string& out_text,
-                 const BackdropProvider& backdrop) {
+                 const BackdropProvider& backdrop, const CheckOptions& check_options) {
   if (dirs.empty()) return BadInput("merge: give at least one batch directory");
   if (out_text.empty()) return BadInput("merge: --out is required");
+  if (const std::string error = check_options.Validate(); !error.empty())
+    return BadInput("merge: " + error);
   std::optional<Manifest> merged;
   std::map<EpisodeKey, std::pair<nlohmann::json, std::string>> episodes;  // record, its dir
   for (const std::string& dir : dirs) {
@@ -284,6 +294,10 @@ int MergeBatches(const std::vector<std::string>& dirs, const std::string& out_te
     }
   }
   merged->shard = Shard{};
+  std::string checks_error;
+  const std::optional<Checks> checks =
+      Checks::Prepare(check_options, *merged, out_text, &checks_error);
+  if (!checks) return BadInput("merge: " + checks_error);
   std::vector<nlohmann::json> records;
   for (const auto& [key, entry] : episodes) records.push_back(entry.first);
   records = SortedRecords(*merged, records);
@@ -297,8 +311,7 @@ int MergeBatches(const std::vector<std::string>& dirs, const std::string& out_te
   if (records.size() < expected)
     std::printf(", %zu of the batch missing", expected - records.size());
   std::printf("\n");
-  WriteOutputs(*merged, records, std::nullopt, backdrop, out);
-  return 0;
+  return WriteOutputs(*merged, records, std::nullopt, backdrop, out, *checks);
 }
 
 }  // namespace lander::montecarlo

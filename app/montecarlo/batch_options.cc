@@ -122,7 +122,7 @@ std::string BatchOptions::Validate() const {
       return "sets: '" + set + "' must be path=value";
   }
   if (episode_command.empty()) return "episode_command: must not be empty";
-  return "";
+  return checks.Validate();
 }
 
 }  // namespace lander::montecarlo

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "app/montecarlo/check_options.h"
+
 namespace lander::montecarlo {
 
 // which episodes' artifact folders stay on disk after their result is recorded
@@ -39,6 +41,7 @@ struct BatchOptions {
   KeepEpisodes keep = KeepEpisodes::kFailed;       // which episode folders to keep
   std::string episode_command = "/proc/self/exe";  // program run as `CMD run SCENARIO ...`
   bool progress_bar = false;  // a one-line bar redrawn in place (a terminal) instead of lines
+  CheckOptions checks;        // gates, baseline and JUnit file, applied once the batch completes
 
   std::string Validate() const;  // "" or "field = value: must be ..."
 };

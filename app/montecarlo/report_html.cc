@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "app/montecarlo/check_report.h"
 #include "app/montecarlo/summary.h"
 
 namespace lander::montecarlo {
@@ -90,6 +91,7 @@ std::string ReportHtml(const nlohmann::json& summary, const std::vector<PlotFile
     h << "<li><b>" << Escape(v["name"].get<std::string>()) << "</b>: " << Escape(Headline(v))
       << "</li>\n";
   h << "</ul>\n";
+  h << ChecksHtml(summary);  // the gates and the baseline first: what a CI reader looks for
 
   h << "<h2>Success</h2>\n<table><tr><th class=\"l\">variant</th><th>episodes</th><th>success</th>"
        "<th>Wilson 95%</th><th>errors</th><th>chosen site GT-safe</th></tr>\n";

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "app/montecarlo/check_report.h"
 #include "app/montecarlo/episode_record.h"
 #include "app/montecarlo/statistics.h"
 
@@ -207,7 +208,7 @@ std::string SummaryMarkdown(const nlohmann::json& summary) {
      << " per variant. Errors (crashed, hung or killed episodes) count as failures.\n\n";
   for (const nlohmann::json& v : summary["variants"])
     md << "- **" << v["name"].get<std::string>() << "**: " << Headline(v) << "\n";
-  md << "\n";
+  md << ChecksMarkdown(summary) << "\n";
 
   md << "## Success\n\n| variant | episodes | success | Wilson 95% | errors | site GT-safe |\n"
         "|---|---:|---:|---|---:|---:|\n";

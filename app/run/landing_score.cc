@@ -51,6 +51,16 @@ const char* ToString(FailureReason reason) {
   return "unknown";
 }
 
+const std::vector<FailureReason>& AllFailureReasons() {
+  static const std::vector<FailureReason> reasons = {
+      FailureReason::kNone,    FailureReason::kDiverged,   FailureReason::kContactsDropped,
+      FailureReason::kCrash,   FailureReason::kNotOnFeet,  FailureReason::kNoSite,
+      FailureReason::kTimeout, FailureReason::kHardImpact, FailureReason::kBounce,
+      FailureReason::kTilt,    FailureReason::kSlope,      FailureReason::kProtrusion,
+      FailureReason::kRough,   FailureReason::kOffTarget};
+  return reasons;
+}
+
 bool IsError(FailureReason reason) {
   return reason == FailureReason::kDiverged || reason == FailureReason::kContactsDropped;
 }

@@ -4,6 +4,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "app/scenario/scenario.h"
 #include "worlds/ground_truth.h"
@@ -31,6 +32,8 @@ enum class FailureReason {
   kOffTarget,        // touched down farther from the landing target than the limit
 };
 const char* ToString(FailureReason reason);
+// every reason, in the order of the enum (kNone first): what a gate on failures.<reason> may name
+const std::vector<FailureReason>& AllFailureReasons();
 // the run is void: an error of the simulation, not an outcome of the landing
 bool IsError(FailureReason reason);
 

@@ -8,9 +8,12 @@ lander_add_test(montecarlo_test LABEL montecarlo
   SOURCES
     batch_options_test.cc
     batch_test.cc
+    checks_test.cc
+    gate_test.cc
     statistics_test.cc
   DEPS lander::montecarlo lander::test_support)
-target_compile_definitions(montecarlo_test PRIVATE FAKE_EPISODE="$<TARGET_FILE:mc_fake_episode>")
+target_compile_definitions(montecarlo_test PRIVATE FAKE_EPISODE="$<TARGET_FILE:mc_fake_episode>"
+  JUNIT_XSD="${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd")
 add_dependencies(montecarlo_test mc_fake_episode)
 
 # the same with the real `lander run` on a tiny scenario of our own
@@ -22,3 +25,14 @@ target_compile_definitions(montecarlo_acceptance_test PRIVATE
   TINY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/tiny.yaml"
   TINY_TIMEOUT_S="150")
 add_dependencies(montecarlo_acceptance_test lander)
+
+# the CI recipe of docs/montecarlo.md, its commands run as written on the tiny scenario
+lander_add_test(montecarlo_ci_recipe_test LABEL montecarlo
+  SOURCES ci_recipe_test.cc
+  DEPS lander::montecarlo lander::test_support yaml-cpp)
+target_compile_definitions(montecarlo_ci_recipe_test PRIVATE
+  LANDER_BIN="$<TARGET_FILE:lander>"
+  TINY_SCENARIO="${CMAKE_CURRENT_SOURCE_DIR}/tiny.yaml"
+  MONTECARLO_DOC="${PROJECT_SOURCE_DIR}/docs/montecarlo.md"
+  JUNIT_XSD="${CMAKE_CURRENT_SOURCE_DIR}/junit.xsd")
+add_dependencies(montecarlo_ci_recipe_test lander)

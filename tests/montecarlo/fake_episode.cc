@@ -81,6 +81,7 @@ int main(int argc, char** argv) {
       {"seed", seed},
       {"success", success},
       {"failure_reason", success ? "none" : (slope > 15.0 ? "slope" : "off_target")},
+      {"detail", success ? "" : "fake: slope " + std::to_string(slope) + " deg"},
       {"landing",
        {{"slope_deg", slope},
         {"tilt_deg", 4.0 * Draw(seed, 2)},

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <string>
 
 #include "app/run/landing_monitor.h"
 
@@ -174,6 +176,20 @@ TEST(LandingScore, ReasonNamesAreStable) {
   EXPECT_STREQ(ToString(FailureReason::kProtrusion), "protrusion");
   EXPECT_STREQ(ToString(FailureReason::kContactsDropped), "contacts_dropped");
   EXPECT_STREQ(ToString(FailureReason::kDiverged), "diverged");
+}
+
+TEST(LandingScore, AllFailureReasonsListsEveryReasonOnce) {
+  // the gates of lander mc accept failures.<reason> for exactly these names
+  const std::vector<FailureReason>& all = AllFailureReasons();
+  // kOffTarget is the last enumerator: a reason added after it must be listed too
+  EXPECT_EQ(all.size(), static_cast<size_t>(FailureReason::kOffTarget) + 1);
+  std::set<std::string> names;
+  for (size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(static_cast<size_t>(all[i]), i) << "out of the enum's order";
+    EXPECT_STRNE(ToString(all[i]), "unknown");
+    names.insert(ToString(all[i]));
+  }
+  EXPECT_EQ(names.size(), all.size());
 }
 
 TEST(LandingScore, BrokenPhysicsIsAnErrorWhateverElseHappened) {

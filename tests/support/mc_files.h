@@ -26,4 +26,31 @@ std::vector<nlohmann::json> WithoutTimings(std::vector<nlohmann::json> records);
 // out/summary.json without its wall-clock timing
 nlohmann::json SummaryWithoutTiming(const std::filesystem::path& out);
 
+// one <testcase> of a JUnit file
+struct JunitCase {
+  std::string suite;  // the <testsuite> name
+  std::string name;   // "tiny seed 3", "gate errors==0"
+  std::string classname;
+  double time_s = -1.0;  // its time attribute; -1 when absent or not a number
+  std::string outcome;   // "", "failure", "error" or "skipped"
+  std::string type;      // of the failure or error
+  std::string message;
+};
+
+// a JUnit file read back with an XML parser (tinyxml2): the counts of its root and its test cases
+struct JunitFile {
+  std::string error;  // "" when it parsed and has a <testsuites> or <testsuite> root
+  int tests = -1, failures = -1, errors = -1, skipped = -1;  // the root's count attributes
+  std::vector<JunitCase> cases;
+  int Count(const std::string& outcome) const;  // cases with that outcome
+};
+JunitFile ReadJunit(const std::filesystem::path& path);
+
+// expects the JUnit file to agree with a batch's summary.json: one test case per episode and per
+// gate result, the failures and errors of every variant and gate, on the root and in the cases
+void ExpectJunitMatchesSummary(const JunitFile& junit, const nlohmann::json& summary);
+
+// "" when `xmllint --schema xsd` accepts the file, else what xmllint said
+std::string SchemaErrors(const std::filesystem::path& xml, const std::filesystem::path& xsd);
+
 }  // namespace lander::test_support
