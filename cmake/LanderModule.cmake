@@ -23,11 +23,15 @@ function(lander_add_module name)
 endfunction()
 
 # lander_add_test(NAME LABEL label SOURCES a_test.cc ... DEPS target ...)
-# one GoogleTest binary; each test case becomes a ctest entry carrying LABEL.
+# one GoogleTest binary; each test case becomes a ctest entry carrying LABEL. ::testing::TempDir()
+# is a folder of this build tree, so two build trees on one machine never share test files
+set(LANDER_TEST_TMPDIR ${PROJECT_BINARY_DIR}/test_tmp/)
+file(MAKE_DIRECTORY ${LANDER_TEST_TMPDIR})
 function(lander_add_test name)
   cmake_parse_arguments(ARG "" "LABEL" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gmock GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${LANDER_WARNINGS})
-  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST PROPERTIES LABELS ${ARG_LABEL})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS ${ARG_LABEL} ENVIRONMENT "TEST_TMPDIR=${LANDER_TEST_TMPDIR}")
 endfunction()
