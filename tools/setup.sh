@@ -20,6 +20,9 @@ packages=(
   clang libclang-rt-14-dev
   # Monte Carlo: shards across processes and hosts, the report rendered headless in its test
   parallel chromium
+  # Monte Carlo on Slurm: `lander mc submit`, and the one-node cluster its test starts
+  # (tests/slurm/one_node_cluster.sh runs munged, slurmctld and slurmd itself: no systemd)
+  slurm-wlm slurmctld slurmd slurm-client munge iproute2
 )
 
 missing=()

@@ -3,6 +3,7 @@ add_library(lander_cli STATIC
   detect_command.cc
   fly_command.cc
   mc_command.cc
+  mc_slurm_command.cc
   run_command.cc
   validate_command.cc
   vector_option.cc

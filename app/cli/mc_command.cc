@@ -7,6 +7,7 @@
 #include <memory>
 #include <set>
 
+#include "app/cli/mc_slurm_command.h"
 #include "app/montecarlo/batch.h"
 #include "app/run/grader.h"
 #include "app/run/world_source.h"
@@ -64,8 +65,9 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
   return backdrop;
 }
 
-int RunMc(McArguments& args, CLI::App* merge) {
+int RunMc(McArguments& args, CLI::App* merge, const McSlurmCommands& slurm) {
   if (merge->parsed()) return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop);
+  if (slurm.status->parsed()) return RunMcStatus(slurm);
 
   mc::BatchOptions& batch = args.batch;
   std::string error;
@@ -109,6 +111,7 @@ int RunMc(McArguments& args, CLI::App* merge) {
       return 2;
     }
   }
+  if (slurm.submit->parsed()) return RunMcSubmit(slurm, batch);
   return mc::RunBatch(batch, ScenarioBackdrop);
 }
 
@@ -162,7 +165,9 @@ Command AddMcCommand(CLI::App& app) {
       ->check(CLI::ExistingDirectory);
   merge->add_option("--out", args->merge_out, "output directory")->required();
 
-  return {cmd, [args, merge] { return RunMc(*args, merge); }};
+  const McSlurmCommands slurm = AddMcSlurmCommands(cmd);
+
+  return {cmd, [args, merge, slurm] { return RunMc(*args, merge, slurm); }};
 }
 
 }  // namespace lander::cli

@@ -7,10 +7,15 @@ lander_add_module(montecarlo
     episode_record.cc
     plot_axes.cc
     plots.cc
+    program_run.cc
     progress.cc
     report_html.cc
     results_log.cc
+    shard_status.cc
+    slurm_script.cc
+    slurm_submit.cc
     statistics.cc
+    submit_record.cc
     summary.cc
   DEPS lander::core lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc
     opencv_imgcodecs)

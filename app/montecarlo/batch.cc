@@ -8,6 +8,7 @@
 #include <fstream>
 #include <map>
 #include <set>
+#include <thread>
 
 #include "app/montecarlo/episode_pool.h"
 #include "app/montecarlo/episode_record.h"
@@ -44,6 +45,17 @@ class StopSignals {
   struct sigaction old_int_ {};
   struct sigaction old_term_ {};
 };
+
+// an episode ended by SIGTERM, SIGINT or SIGHUP was most likely stopped together with the batch:
+// a scheduler cancelling a job signals every process in it, the episodes first perhaps. waits a
+// moment for the batch's own signal; when it comes, the episode is no result (--resume reruns it)
+bool StoppedWithTheBatch(const EpisodeOutcome& outcome) {
+  if (outcome.signal != SIGTERM && outcome.signal != SIGINT && outcome.signal != SIGHUP)
+    return false;
+  for (int i = 0; i < 50 && g_stop_signal == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  return g_stop_signal != 0;
+}
 
 int BadInput(const std::string& message) {
   std::fprintf(stderr, "lander mc: %s\n", message.c_str());
@@ -200,6 +212,7 @@ int RunBatch(const BatchOptions& options, const BackdropProvider& backdrop) {
       launched[launch.id] = key;
     }
     for (const EpisodeOutcome& outcome : pool.Wait(0.25)) {
+      if (StoppedWithTheBatch(outcome)) continue;
       const EpisodeKey key = launched.at(outcome.id);
       const std::string name =
           "seed " + std::to_string(key.seed) + " " + manifest.variants[key.variant].name;

@@ -145,6 +145,7 @@ EpisodeOutcome EpisodePool::Finish(const Running& episode, int wait_status) cons
   }
   if (WIFSIGNALED(wait_status)) {
     const int sig = WTERMSIG(wait_status);
+    outcome.signal = sig;
     // SIGKILL that is not ours is most often the kernel's out-of-memory killer
     outcome.message = std::string(sig == SIGKILL ? "killed" : "crash") + ": signal " +
                       std::to_string(sig) + " (" + ::strsignal(sig) + ")" +

@@ -37,6 +37,7 @@ struct EpisodeOutcome {
   std::string last_output;  // the episode's last line of output, to show beside the message
   nlohmann::json result;    // result.json when completed
   double wall_s = 0.0;      // s from start to exit, measured here
+  int signal = 0;           // the signal that ended the process (not a timeout); 0 when none
 };
 
 // runs episodes as child processes, each in its own process group (killed as a whole on timeout)

@@ -7,7 +7,9 @@ target_compile_options(mc_fake_episode PRIVATE ${LANDER_WARNINGS})
 lander_add_test(montecarlo_test LABEL montecarlo
   SOURCES
     batch_options_test.cc
+    batch_stop_test.cc
     batch_test.cc
+    slurm_submit_test.cc
     statistics_test.cc
   DEPS lander::montecarlo lander::test_support)
 target_compile_definitions(montecarlo_test PRIVATE FAKE_EPISODE="$<TARGET_FILE:mc_fake_episode>")
