@@ -28,7 +28,8 @@ done
 tmp=$(mktemp -d "${TMPDIR:-/tmp}/lander-slurm.XXXXXX")
 # munged refuses a key or socket directory that others may write; 0711 lets clients reach it
 chmod 0711 "$tmp"
-mkdir -m 0700 "$tmp"/{munge,ctld,spool,log,run}
+mkdir -m 0700 "$tmp"/{ctld,spool,log,run}
+mkdir -m 0711 "$tmp/munge"
 pids=()
 names=()
 
