@@ -21,6 +21,9 @@ packages=(
   # Monte Carlo: shards across processes and hosts, the report rendered headless in its test,
   # JUnit XML written with tinyxml2 and checked against its schema with xmllint in the tests
   parallel chromium libtinyxml2-dev libxml2-utils
+  # Monte Carlo on Slurm: `lander mc submit`, and the one-node cluster its test starts
+  # (tests/slurm/one_node_cluster.sh runs munged, slurmctld and slurmd itself: no systemd)
+  slurm-wlm slurmctld slurmd slurm-client munge iproute2
 )
 
 missing=()

@@ -4,6 +4,7 @@ add_library(lander_cli STATIC
   fly_command.cc
   mc_checks.cc
   mc_command.cc
+  mc_slurm_command.cc
   run_command.cc
   validate_command.cc
   vector_option.cc

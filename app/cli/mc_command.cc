@@ -8,6 +8,7 @@
 #include <set>
 
 #include "app/cli/mc_checks.h"
+#include "app/cli/mc_slurm_command.h"
 #include "app/montecarlo/batch.h"
 #include "app/run/grader.h"
 #include "app/run/world_source.h"
@@ -66,9 +67,10 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
   return backdrop;
 }
 
-int RunMc(McArguments& args, CLI::App* merge) {
+int RunMc(McArguments& args, CLI::App* merge, const McSlurmCommands& slurm) {
   if (merge->parsed())
     return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop, args.merge_checks);
+  if (slurm.status->parsed()) return RunMcStatus(slurm);
 
   mc::BatchOptions& batch = args.batch;
   std::string error;
@@ -112,6 +114,7 @@ int RunMc(McArguments& args, CLI::App* merge) {
       return 2;
     }
   }
+  if (slurm.submit->parsed()) return RunMcSubmit(slurm, batch);
   return mc::RunBatch(batch, ScenarioBackdrop);
 }
 
@@ -168,8 +171,10 @@ Command AddMcCommand(CLI::App& app) {
   AddCheckOptions(merge, &args->merge_checks);
   const Command compare = AddMcCompareCommand(cmd);
 
-  return {cmd, [args, merge, compare] {
-            return compare.app->parsed() ? compare.run() : RunMc(*args, merge);
+  const McSlurmCommands slurm = AddMcSlurmCommands(cmd);
+
+  return {cmd, [args, merge, compare, slurm] {
+            return compare.app->parsed() ? compare.run() : RunMc(*args, merge, slurm);
           }};
 }
 
