@@ -2,6 +2,7 @@
 # and the `lander` command. above every other layer; nothing includes or links it
 add_subdirectory(scenario)
 add_subdirectory(scoring)
+add_subdirectory(page)
 add_subdirectory(run)
 add_subdirectory(montecarlo)
 add_subdirectory(fly)

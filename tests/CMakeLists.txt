@@ -17,5 +17,6 @@ add_subdirectory(scoring)
 add_subdirectory(scenario)
 add_subdirectory(scenarios)
 add_subdirectory(montecarlo)
+add_subdirectory(page)
 
 add_subdirectory(layering)

@@ -20,6 +20,8 @@ packages=(
   clang libclang-rt-14-dev
   # Monte Carlo: shards across processes and hosts, the report rendered headless in its test
   parallel chromium
+  # the plots of the episode page and of the batch report (SVG)
+  gnuplot-nox
 )
 
 missing=()
@@ -34,4 +36,16 @@ if ((${#missing[@]})); then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 else
   echo "setup: all ${#packages[@]} packages present"
+fi
+
+# the pages' browser tests drive Debian's chromium with playwright-core (tests/browser, pinned by
+# its package-lock.json; it downloads no browser)
+root=$(cd "$(dirname "$0")/.." && pwd)
+if ! command -v npm >/dev/null; then
+  echo "setup: installing nodejs npm"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends nodejs npm
+fi
+if ! npm ls --prefix "$root/tests/browser" >/dev/null 2>&1; then
+  echo "setup: npm ci in tests/browser"
+  npm ci --prefix "$root/tests/browser" --no-audit --no-fund --loglevel=error
 fi

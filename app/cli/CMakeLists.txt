@@ -8,7 +8,7 @@ add_library(lander_cli STATIC
   vector_option.cc
   world_command.cc)
 target_link_libraries(lander_cli PUBLIC lander::sim CLI11::CLI11)
-target_link_libraries(lander_cli PRIVATE lander::fly lander::montecarlo lander::perception
+target_link_libraries(lander_cli PRIVATE lander::fly lander::montecarlo lander::page lander::perception
   lander::render lander::run lander::scenario lander::worlds opencv_imgcodecs opencv_imgproc)
 target_compile_options(lander_cli PRIVATE ${LANDER_WARNINGS})
 

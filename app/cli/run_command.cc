@@ -10,10 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "app/page/gnuplot.h"
 #include "app/run/episode.h"
 #include "app/run/result_json.h"
 #include "app/run/run_output.h"
 #include "app/run/world_source.h"
+#include "app/scenario/as_run.h"
 #include "app/scenario/scenario.h"
 
 namespace lander::cli {
@@ -24,6 +26,7 @@ struct RunArguments {
   std::optional<uint64_t> seed;
   std::string out;
   std::vector<std::string> sets;
+  std::string report = "html";
 };
 
 // one progress line: rewritten in place on a terminal, a plain line every 10 s of sim time
@@ -62,8 +65,10 @@ std::string Figure(double x, const char* format) {
   return text;
 }
 
-void PrintSummary(const run::Episode& episode, const nlohmann::ordered_json& result,
-                  const std::string& out, size_t files) {
+void PrintSummary(const run::Episode& episode, const run::RunOutput& written,
+                  const std::string& out) {
+  const nlohmann::ordered_json& result = written.result;
+  const size_t files = written.names.size();
   const run::LandingScore score = episode.Score();
   const run::EpisodeStats& stats = episode.stats();
   const run::EpisodeTiming& timing = episode.timing();
@@ -108,9 +113,20 @@ void PrintSummary(const run::Episode& episode, const nlohmann::ordered_json& res
       timing.sim_s, timing.wall_s, timing.RealTimeFactor(),
       Figure(episode.onboard().detector_timing().MedianWallMs(), "%.0f").c_str(), files,
       out.c_str());
+  if (written.report_s > 0.0)
+    std::printf("  episode page %s/report.html built in %.2f s (cpu %.2f s)\n", out.c_str(),
+                written.report_s, written.report_cpu_s);
 }
 
 int RunScenario(const RunArguments& args) {
+  const bool report = args.report == "html";
+  // the page needs gnuplot: say so before minutes of flight, not after
+  if (report && !page::GnuplotAvailable()) {
+    std::fprintf(stderr,
+                 "lander run: --report html draws its plots with gnuplot, which is not on PATH: "
+                 "install Debian's gnuplot-nox (tools/setup.sh does) or pass --report none\n");
+    return 2;
+  }
   // bad input (the scenario, its overrides, its world files) is exit status 2, nothing written
   const scenario::LoadResult loaded = scenario::LoadScenario(args.scenario, args.sets, args.seed);
   if (!loaded.ok()) {
@@ -139,8 +155,14 @@ int RunScenario(const RunArguments& args) {
   line.Finish();
 
   const scoring::DetectionScore detection = episode.Detection();
-  const std::vector<std::string> names = run::WriteRunDirectory(episode, detection, out);
-  PrintSummary(episode, run::ResultJson(episode, detection), out, names.size());
+  run::RunOutputOptions output;
+  output.report_html = report;
+  if (report) {
+    output.scenario_yaml =
+        scenario::ScenarioAsRunYaml(args.scenario, args.sets, scenario, args.seed.has_value());
+  }
+  const run::RunOutput written = run::WriteRunDirectory(episode, detection, out, output);
+  PrintSummary(episode, written, out);
   return 0;
 }
 
@@ -152,8 +174,9 @@ Command AddRunCommand(CLI::App& app) {
       "run",
       "fly one scenario headless: the world in MuJoCo, the stereo camera, the whole on-board "
       "stack (estimation, detection, mapping, planning, control, mission); score the landing on "
-      "ground truth and write DIR/result.json, the costmaps of the frame that chose the site, "
-      "map.png, octomap.bt and telemetry.csv. exit 0 when the run completed (landed or not), "
+      "ground truth and write DIR/result.json, the episode page DIR/report.html, the costmaps of "
+      "the frame that chose the site, map.png, octomap.bt and telemetry.csv. exit 0 when the run "
+      "completed (landed or not), "
       "2 on bad input, 1 on an internal error");
   run->add_option("SCENARIO", args->scenario, "scenario file (YAML, see scenarios/README.md)")
       ->required();
@@ -165,6 +188,11 @@ Command AddRunCommand(CLI::App& app) {
                   "depth.mode=stereo); repeat for more")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  run->add_option("--report", args->report,
+                  "html: write report.html, one self-contained page of the run (verdict, criteria, "
+                  "map, time series, costmaps, scenario as run; needs gnuplot); none: skip it")
+      ->check(CLI::IsMember({"html", "none"}))
+      ->capture_default_str();
   return {run, [args] { return RunScenario(*args); }};
 }
 

@@ -5,12 +5,11 @@ lander_add_module(montecarlo
     batch_plan.cc
     episode_pool.cc
     episode_record.cc
-    plot_axes.cc
     plots.cc
     progress.cc
     report_html.cc
     results_log.cc
     statistics.cc
     summary.cc
-  DEPS lander::core lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc
+  DEPS lander::core lander::page lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc
     opencv_imgcodecs)

@@ -69,6 +69,23 @@ bool InBatch(const Manifest& manifest, const EpisodeKey& key) {
          InShard(key.seed, manifest.seed0, manifest.shard);
 }
 
+// the failed episodes whose folder kept the page `lander run` wrote, in record order
+std::vector<EpisodePage> FailedEpisodePages(const Manifest& manifest,
+                                            const std::vector<nlohmann::json>& records,
+                                            const fs::path& out) {
+  std::vector<EpisodePage> pages;
+  for (const nlohmann::json& r : records) {
+    const std::optional<EpisodeKey> key = RecordKey(manifest, r);
+    if (!key || Succeeded(r)) continue;
+    const fs::path page = EpisodeDirectory(out, manifest, *key) / "report.html";
+    if (!fs::is_regular_file(page)) continue;
+    pages.push_back({manifest.variants[key->variant].name, key->seed,
+                     StringAt(r, "failure_reason", "failed"),
+                     fs::relative(page, out).generic_string()});
+  }
+  return pages;
+}
+
 // summary.json, summary.md, plots and report.html from the sorted records
 void WriteOutputs(const Manifest& manifest, const std::vector<nlohmann::json>& records,
                   const std::optional<SessionTiming>& session, const BackdropProvider& provider,
@@ -85,7 +102,8 @@ void WriteOutputs(const Manifest& manifest, const std::vector<nlohmann::json>& r
     }
   }
   const std::vector<PlotFile> plots = WritePlots(manifest, records, summary, backdrop, out);
-  WriteFileAtomically(out / "report.html", ReportHtml(summary, plots, out));
+  WriteFileAtomically(out / "report.html",
+                      ReportHtml(summary, plots, out, FailedEpisodePages(manifest, records, out)));
 
   for (const nlohmann::json& v : summary["variants"]) {
     const nlohmann::json& s = v["success"];

@@ -14,9 +14,9 @@
 
 namespace lander::montecarlo {
 
-// a PNG written into the batch directory, for the report
+// an SVG written into the batch directory (drawn by gnuplot), for the report
 struct PlotFile {
-  std::string file;     // name inside the directory, e.g. "slope_hist.png"
+  std::string file;     // name inside the directory, e.g. "slope_hist.svg"
   std::string title;    // heading in the report
   std::string caption;  // one sentence under it
 };
@@ -37,8 +37,9 @@ std::optional<Eigen::Vector2d> TouchdownXY(const nlohmann::json& record);
 
 // the plots of a batch: histogram of slope at touchdown, CDF of touchdown error, success rate per
 // sweep value or compared variant with Wilson intervals, and touchdown points over the safety map
-// (when a backdrop is given). same records => same bytes. throws std::runtime_error on a failed
-// write
+// (when a backdrop is given), drawn by gnuplot in the style of the episode page (app/page).
+// same records => same bytes. throws std::runtime_error on a failed write, page::GnuplotError
+// when gnuplot is missing or fails
 std::vector<PlotFile> WritePlots(const Manifest& manifest,
                                  const std::vector<nlohmann::json>& records,
                                  const nlohmann::json& summary,

@@ -5,32 +5,12 @@
 #include <stdexcept>
 
 #include "app/montecarlo/summary.h"
+#include "app/page/html.h"
 
 namespace lander::montecarlo {
 namespace {
 
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char ch : text) {
-    switch (ch) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += ch;
-    }
-  }
-  return out;
-}
+using page::Escape;
 
 std::string Percent(const nlohmann::json& rate) {
   if (!rate.is_number()) return "–";
@@ -45,41 +25,15 @@ std::string ReadBytes(const std::filesystem::path& path) {
   return buffer.str();
 }
 
-constexpr const char* kStyle = R"(
-body { font-family: sans-serif; margin: 2em auto; max-width: 1000px; color: #222; }
-h1 { font-size: 1.5em; } h2 { font-size: 1.2em; margin-top: 1.6em; border-bottom: 1px solid #ccc; }
-table { border-collapse: collapse; margin: 0.6em 0; }
-th, td { border: 1px solid #bbb; padding: 0.25em 0.6em; text-align: right; }
-th { background: #eef; } td.l, th.l { text-align: left; }
-.big { font-size: 1.3em; font-weight: bold; }
-figure { margin: 1em 0; } figure img { max-width: 100%; border: 1px solid #ddd; }
-figcaption { font-size: 0.9em; color: #555; }
-.note { color: #555; font-size: 0.9em; }
-)";
-
 }  // namespace
 
-std::string Base64(const std::string& bytes) {
-  static const char kAlphabet[] =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  for (size_t i = 0; i < bytes.size(); i += 3) {
-    const size_t n = std::min<size_t>(3, bytes.size() - i);
-    uint32_t chunk = 0;
-    for (size_t k = 0; k < 3; ++k)
-      chunk = (chunk << 8) | (k < n ? static_cast<unsigned char>(bytes[i + k]) : 0u);
-    for (size_t k = 0; k < 4; ++k) out += k <= n ? kAlphabet[(chunk >> (18 - 6 * k)) & 63] : '=';
-  }
-  return out;
-}
-
 std::string ReportHtml(const nlohmann::json& summary, const std::vector<PlotFile>& plots,
-                       const std::filesystem::path& dir) {
+                       const std::filesystem::path& dir,
+                       const std::vector<EpisodePage>& failed_pages) {
   std::ostringstream h;
   const std::string scenario = summary["scenario"].get<std::string>();
   h << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n<title>Monte Carlo: "
-    << Escape(scenario) << "</title>\n<style>" << kStyle << "</style></head><body>\n";
+    << Escape(scenario) << "</title>\n<style>" << page::StyleSheet() << "</style></head><body>\n";
   h << "<h1>Monte Carlo landing statistics: " << Escape(scenario) << "</h1>\n";
   const uint64_t seed0 = summary["seed0"].get<uint64_t>();
   h << "<p class=\"note\">Seeds " << seed0 << " to " << seed0 + summary["runs"].get<uint64_t>() - 1
@@ -104,12 +58,26 @@ std::string ReportHtml(const nlohmann::json& summary, const std::vector<PlotFile
   }
   h << "</table>\n";
 
+  // the kept failed episodes' own pages beside their reason
+  const bool pages = !failed_pages.empty();
   h << "<h2>Failure reasons</h2>\n<table><tr><th class=\"l\">variant</th><th class=\"l\">reason"
-       "</th><th>episodes</th></tr>\n";
+       "</th><th>episodes</th>"
+    << (pages ? "<th class=\"l\">episode pages</th>" : "") << "</tr>\n";
   for (const nlohmann::json& v : summary["variants"]) {
-    for (const auto& [reason, count] : v["failure_reasons"].items())
-      h << "<tr><td class=\"l\">" << Escape(v["name"].get<std::string>()) << "</td><td class=\"l\">"
-        << Escape(reason) << "</td><td>" << count.get<int>() << "</td></tr>\n";
+    const std::string name = v["name"].get<std::string>();
+    for (const auto& [reason, count] : v["failure_reasons"].items()) {
+      h << "<tr><td class=\"l\">" << Escape(name) << "</td><td class=\"l\">" << Escape(reason)
+        << "</td><td>" << count.get<int>() << "</td>";
+      if (pages) {
+        h << "<td class=\"l\">";
+        for (const EpisodePage& e : failed_pages) {
+          if (e.variant == name && e.reason == reason)
+            h << "<a href=\"" << Escape(e.href) << "\">seed " << e.seed << "</a> ";
+        }
+        h << "</td>";
+      }
+      h << "</tr>\n";
+    }
   }
   h << "</table>\n";
 
@@ -154,7 +122,7 @@ std::string ReportHtml(const nlohmann::json& summary, const std::vector<PlotFile
 
   for (const PlotFile& plot : plots) {
     h << "<h2>" << Escape(plot.title) << "</h2>\n<figure><img alt=\"" << Escape(plot.title)
-      << "\" src=\"data:image/png;base64," << Base64(ReadBytes(dir / plot.file))
+      << "\" src=\"" << page::DataUri(page::ImageMime(plot.file), ReadBytes(dir / plot.file))
       << "\"><figcaption>" << Escape(plot.caption) << "</figcaption></figure>\n";
   }
 

@@ -76,14 +76,19 @@ std::string TelemetryCsv(const std::vector<TelemetryRow>& rows) {
   return csv;
 }
 
-cv::Mat TopDownMap(const Episode& episode) {
-  const worlds::GroundTruth& gt = episode.ground_truth();
-  const worlds::MapFrame& f = gt.frame();
+cv::Mat SafetyBackdrop(const worlds::GroundTruth& gt) {
   cv::Mat map = worlds::PreviewImage(gt);
   // safe cells tinted green over the shaded surface
   cv::Mat green(map.size(), CV_8UC3, cv::Scalar(60, 200, 60)), tinted;
   cv::addWeighted(map, 0.6, green, 0.4, 0.0, tinted);
   tinted.copyTo(map, gt.safety().safe);
+  return map;
+}
+
+cv::Mat TopDownMap(const Episode& episode) {
+  const worlds::GroundTruth& gt = episode.ground_truth();
+  const worlds::MapFrame& f = gt.frame();
+  cv::Mat map = SafetyBackdrop(gt);
 
   const double px_per_m = 1.0 / f.cell;
   const int thick = std::max(1, static_cast<int>(std::lround(0.08 * px_per_m)));

@@ -12,6 +12,10 @@ namespace lander::run {
 // mission's state; fixed decimals, so the same run gives the same bytes
 std::string TelemetryCsv(const std::vector<TelemetryRow>& rows);
 
+// the ground truth's hill-shaded surface with the safe cells tinted green, north up, one pixel a
+// cell (the backdrop of the map and of the episode page's map)
+cv::Mat SafetyBackdrop(const worlds::GroundTruth& gt);
+
 // the top-down map (north up, the ground truth's cells): the hill-shaded surface with safe cells
 // tinted green, the survey area, the flown (true) and estimated trajectories, the detected sites
 // (green when gt-safe, red when not), the chosen site and the touchdown point

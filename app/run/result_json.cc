@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "app/run/criteria.h"
+
 namespace lander::run {
 namespace {
 
@@ -68,6 +70,8 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
                        {"max_slope_deg", safety.max_slope_deg},
                        {"max_roughness_m", safety.max_roughness},
                        {"max_protrusion_m", safety.max_protrusion}};
+  // every criterion with its measured value and threshold, in the grader's order
+  result["criteria"] = CriteriaJson(SuccessCriteriaTable(o, score, s.success));
 
   Json mission;
   mission["trigger"] = mission::ToString(stats.trigger);

@@ -6,9 +6,10 @@
 
 namespace lander::run {
 
-// result.json of one run: scenario, seed, success, failure_reason, landing.*, mission.*,
-// detection.*, estimation.*, run.* and timing.*. everything outside "timing" depends only on
-// the scenario and the seed (Monte Carlo reads this file; keep the keys stable)
+// result.json of one run: scenario, seed, success, failure_reason, landing.*, scoring.*,
+// criteria (SuccessCriteriaTable), mission.*, detection.*, estimation.*, run.* and timing.*.
+// everything outside "timing" depends only on the scenario and the seed (Monte Carlo reads this
+// file; keep the keys stable)
 nlohmann::ordered_json ResultJson(const Episode& episode, const scoring::DetectionScore& detection);
 
 // the same without "timing": what must be byte-identical between runs of the same seed

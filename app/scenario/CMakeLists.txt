@@ -2,6 +2,7 @@
 # --set overrides and the Monte Carlo randomize: section
 lander_add_module(scenario
   SOURCES
+    as_run.cc
     convert.cc
     loader.cc
     randomize.cc

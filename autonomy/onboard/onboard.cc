@@ -145,13 +145,12 @@ void Onboard::KeepFrame(ChoosingFrame frame) {
   }
 }
 
-void Onboard::PickChoosingFrame() {
-  const std::optional<int> id = mission_.chosen_site_id();
-  if (!id || id == choosing_site_id_ || recent_frames_.empty()) return;
-  const std::optional<Eigen::Vector3d> site_W = mission_.target_W();
+const ChoosingFrame* Onboard::FrameOfSite(int id,
+                                          const std::optional<Eigen::Vector3d>& site_W) const {
+  if (recent_frames_.empty()) return nullptr;
   const perception::LandingSite* site = nullptr;
   for (const perception::LandingSite& s : sites_) {
-    if (s.id == *id) site = &s;
+    if (s.id == id) site = &s;
   }
   // the frame the site's representative came from, else the newest frame that saw the site,
   // else the newest frame
@@ -166,9 +165,32 @@ void Onboard::PickChoosingFrame() {
     const double v = it->intrinsics.fy * p_C.y() / p_C.z() + it->intrinsics.cy;
     if (u >= 0 && v >= 0 && u < it->depth.cols && v < it->depth.rows) pick = &*it;
   }
-  if (!pick) pick = &recent_frames_.back();
-  choosing_frame_ = *pick;
+  return pick ? pick : &recent_frames_.back();
+}
+
+void Onboard::PickChoosingFrame() {
+  const std::optional<int> id = mission_.chosen_site_id();
+  if (!id || id == choosing_site_id_ || recent_frames_.empty()) return;
+  // a choice replaced by a later one was given up too
+  if (choosing_frame_) rejected_frames_.push_back(std::move(*choosing_frame_));
+  choosing_frame_ = *FrameOfSite(*id, mission_.target_W());
+  choosing_frame_->site_id = *id;
   choosing_site_id_ = id;
+}
+
+void Onboard::KeepRejectedFrames() {
+  // one plan per cycle: a site tried and not chosen in this cycle is a failed plan
+  for (const int id : mission_.tried_sites()) {
+    if (!tried_seen_.insert(id).second || id == mission_.chosen_site_id()) continue;
+    std::optional<Eigen::Vector3d> site_W;
+    for (const perception::LandingSite& s : sites_) {
+      if (s.id == id) site_W = s.p_W;
+    }
+    if (const ChoosingFrame* frame = FrameOfSite(id, site_W)) {
+      rejected_frames_.push_back(*frame);
+      rejected_frames_.back().site_id = id;
+    }
+  }
 }
 
 msgs::AttitudeThrustSetpoint Onboard::Update(double t) {
@@ -199,6 +221,7 @@ msgs::AttitudeThrustSetpoint Onboard::Update(double t) {
       break;
   }
   PickChoosingFrame();
+  KeepRejectedFrames();
 
   msgs::AttitudeThrustSetpoint setpoint = controller_.Update(estimate);
   setpoint.t = t;

@@ -4,6 +4,7 @@
 #include <deque>
 #include <limits>
 #include <optional>
+#include <set>
 #include <vector>
 
 #include "autonomy/control/position_controller.h"
@@ -47,7 +48,8 @@ struct Telemetry {
   int mesh_integrations = 0;
 };
 
-// the detector frame that chose the landing site, kept for the paper's figure 5
+// the detector frame that chose the landing site, kept for the paper's figure 5 (and the frame
+// of each site the mission tried and gave up on)
 struct ChoosingFrame {
   perception::PipelineResult result;  // layers only with perception.{paper,px4}.keep_layers
   cv::Mat depth;                      // the depth image the detector saw (CV_32F, m)
@@ -55,7 +57,8 @@ struct ChoosingFrame {
   msgs::CameraIntrinsics intrinsics;
   Eigen::Isometry3d T_W_C = Eigen::Isometry3d::Identity();  // estimated camera pose
   double t = 0.0;                                           // s, capture time
-  int frame = 0;  // the detector frame number (LandingSite::frame refers to it)
+  int frame = 0;     // the detector frame number (LandingSite::frame refers to it)
+  int site_id = -1;  // the site it was kept for
 };
 
 // per detector call timing (wall and thread CPU, ms), in call order
@@ -93,6 +96,9 @@ class Onboard {
   const mission::Mission& mission() const { return mission_; }
   // the detector frame that chose the site; nullopt until a site is chosen
   const std::optional<ChoosingFrame>& choosing_frame() const { return choosing_frame_; }
+  // the frames of the sites tried and not landed on (a failed plan, or a choice replaced by a
+  // later one), in the order they were given up; at most mission.max_site_attempts of them
+  const std::vector<ChoosingFrame>& rejected_frames() const { return rejected_frames_; }
   const mapping::OccupancyMap& occupancy_map() const { return map_; }
   const octomap::OcTree& octree() const { return map_.tree(); }
   // the operator's TSDF mesh (empty when options.build_mesh is off); ExtractMesh() for the .glb
@@ -105,7 +111,10 @@ class Onboard {
 
  private:
   void KeepFrame(ChoosingFrame frame);
+  // the kept frame that best shows site id (nullptr when none is kept)
+  const ChoosingFrame* FrameOfSite(int id, const std::optional<Eigen::Vector3d>& site_W) const;
   void PickChoosingFrame();
+  void KeepRejectedFrames();
 
   OnboardOptions options_;
   Eigen::Vector3d start_p_W_;
@@ -125,6 +134,8 @@ class Onboard {
   std::deque<ChoosingFrame> recent_frames_;
   std::optional<ChoosingFrame> choosing_frame_;
   std::optional<int> choosing_site_id_;
+  std::vector<ChoosingFrame> rejected_frames_;
+  std::set<int> tried_seen_;  // the mission's tried sites already looked at
 };
 
 }  // namespace lander::onboard

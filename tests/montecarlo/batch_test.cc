@@ -84,8 +84,8 @@ TEST(Batch, ResultsDoNotDependOnJobs) {
   for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i]["seed"], 10 + i);  // sorted by seed
   EXPECT_EQ(SummaryWithoutTiming(dir / "j1"), SummaryWithoutTiming(dir / "j3"));
   // the plots are a function of the records alone
-  EXPECT_EQ(test_support::ReadText(dir / "j1" / "slope_hist.png"),
-            test_support::ReadText(dir / "j3" / "slope_hist.png"));
+  EXPECT_EQ(test_support::ReadText(dir / "j1" / "slope_hist.svg"),
+            test_support::ReadText(dir / "j3" / "slope_hist.svg"));
 }
 
 TEST(Batch, ResumeRunsOnlyTheMissingSeeds) {
@@ -201,26 +201,66 @@ TEST(Batch, WritesPlotsAndASelfContainedReport) {
     return std::optional<SafetyBackdrop>(b);
   };
   ASSERT_EQ(RunBatch(o, backdrop), 0);
-  for (const char* png :
-       {"slope_hist.png", "touchdown_error_cdf.png", "success_rate.png", "touchdown_map.png"}) {
-    const cv::Mat image = cv::imread((dir / "out" / png).string());
-    ASSERT_FALSE(image.empty()) << png;
-    cv::Scalar mean, stddev;
-    cv::meanStdDev(image, mean, stddev);
-    EXPECT_GT(stddev[0], 10.0) << png << " is blank";
+  // gnuplot's SVGs, each with its title and data drawn; the map over its backdrop picture
+  const std::vector<std::pair<const char*, const char*>> plots = {
+      {"slope_hist.svg", "Terrain slope under the footprint at touchdown"},
+      {"touchdown_error_cdf.svg", "Touchdown error: distance from the chosen site"},
+      {"success_rate.svg", "Success rate against wind"},
+      {"touchdown_map.svg", "Touchdown points over the ground-truth safety map"}};
+  for (const auto& [file, title] : plots) {
+    const std::string svg = test_support::ReadText(dir / "out" / file);
+    EXPECT_EQ(svg.rfind("<?xml", 0), 0u) << file;
+    EXPECT_NE(svg.find("Produced by GNUPLOT"), std::string::npos) << file;
+    EXPECT_NE(svg.find(title), std::string::npos) << file << " lacks its title";
+    EXPECT_NE(svg.find("</svg>"), std::string::npos) << file << " is cut short";
+    EXPECT_EQ(svg.find("<script"), std::string::npos) << file;
+    // a drawn series is a path beyond the frame's and the grid's few
+    size_t paths = 0;
+    for (size_t at = svg.find("<path"); at != std::string::npos; at = svg.find("<path", at + 1))
+      ++paths;
+    EXPECT_GT(paths, 10u) << file;
   }
+  EXPECT_NE(
+      test_support::ReadText(dir / "out" / "touchdown_map.svg").find("data:image/png;base64,"),
+      std::string::npos)
+      << "the safety map is not under the touchdown points";
   const std::string html = test_support::ReadText(dir / "out" / "report.html");
   EXPECT_EQ(html.find("<script"), std::string::npos);
   EXPECT_EQ(html.find("src=\"http"), std::string::npos);
   EXPECT_EQ(html.find("href="), std::string::npos);  // nothing fetched, nothing linked
   size_t images = 0;
-  for (size_t at = html.find("data:image/png;base64,"); at != std::string::npos;
-       at = html.find("data:image/png;base64,", at + 1))
+  for (size_t at = html.find("data:image/svg+xml;base64,"); at != std::string::npos;
+       at = html.find("data:image/svg+xml;base64,", at + 1))
     ++images;
   EXPECT_EQ(images, 4u);
   EXPECT_NE(html.find("Sweep of wind"), std::string::npos);
   const std::string md = test_support::ReadText(dir / "out" / "summary.md");
   EXPECT_NE(md.find("| wind=4 |"), std::string::npos);
+}
+
+TEST(Batch, TheFailureTableLinksTheKeptFailedEpisodesPages) {
+  const fs::path dir = FreshDir("pages");
+  // every episode writes a page; the failed ones keep their folder (--keep failed)
+  const std::string scenario = WriteFakeScenario(dir, {{"report", true}, {"fail", {11, 13}}});
+  ASSERT_EQ(RunBatch(Options(scenario, dir / "out", 6, 2), nullptr), 0);
+  const std::string html = test_support::ReadText(dir / "out" / "report.html");
+  const BatchOptions o = Options(scenario, dir / "out", 6, 2);
+  int linked = 0;
+  for (const nlohmann::json& r : Records(dir / "out")) {
+    const uint64_t seed = r["seed"].get<uint64_t>();
+    const fs::path page = EpisodeDirectory(dir / "out", MakeManifest(o), {0, seed}) / "report.html";
+    const std::string href = "href=\"" + fs::relative(page, dir / "out").generic_string() +
+                             "\">seed " + std::to_string(seed) + "</a>";
+    if (Succeeded(r)) {
+      EXPECT_FALSE(fs::exists(page)) << "seed " << seed << " succeeded: its folder goes";
+      EXPECT_EQ(html.find(href), std::string::npos) << href;
+    } else {
+      EXPECT_TRUE(fs::exists(page)) << page;
+      EXPECT_NE(html.find(href), std::string::npos) << "no link to " << page;
+      ++linked;
+    }
+  }
+  EXPECT_GE(linked, 2);  // seeds 11 and 13 at least
 }
 
 }  // namespace

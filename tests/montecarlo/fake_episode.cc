@@ -1,7 +1,8 @@
 // a stand-in for `lander run` in the montecarlo unit tests: `fake_episode run SCENARIO --seed N
 // --out DIR [--set k=v]...`. SCENARIO is JSON: {"crash": [seeds], "hang": [seeds], "bad_input":
-// [seeds], "fail": [seeds], "sleep_ms": n}. writes DIR/result.json as a pure function of the seed
-// and the overrides (timing aside), so batches can be compared episode for episode
+// [seeds], "fail": [seeds], "sleep_ms": n, "report": true (write a stand-in report.html)}. writes
+// DIR/result.json as a pure function of the seed and the overrides (timing aside), so batches can
+// be compared episode for episode
 #include <chrono>
 #include <csignal>
 #include <cstdint>
@@ -97,6 +98,9 @@ int main(int argc, char** argv) {
       {"estimation", {{"rmse_m", 0.1 * Draw(seed, 11)}}},
       {"timing",
        {{"sim_s", 90.0}, {"wall_s", 0.05}, {"rtf", 1800.0}, {"detector_ms_median", 3.0}}}};
+  // like `lander run`, an episode page beside the result (when the fake scenario asks)
+  if (config.is_object() && config.value("report", false))
+    std::ofstream(out + "/report.html") << "<!DOCTYPE html><title>seed " << seed << "</title>\n";
   std::ofstream(out + "/result.json") << result.dump(2) << "\n";
   return 0;
 }

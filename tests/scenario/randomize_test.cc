@@ -2,7 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
+#include "app/scenario/as_run.h"
 #include "tests/scenario/scenario_test_util.h"
 
 namespace lander::scenario {
@@ -125,6 +128,54 @@ TEST(ScenarioRandomize, DebugFaultAppliesToItsSeeds) {
   EXPECT_EQ(s.debug.at_s, 2.0);
   EXPECT_TRUE(Load(std::nullopt, "debug: hang\n").debug.AppliesTo(17));
   EXPECT_FALSE(Load(std::nullopt, "{}").debug.AppliesTo(17));
+}
+
+}  // namespace
+}  // namespace lander::scenario
+
+namespace lander::scenario {
+namespace {
+
+std::string WriteText(const std::string& name, const std::string& text) {
+  const std::filesystem::path path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(ScenarioAsRun, ReloadedWithoutASeedItDrawsNothingAndFliesTheSameOptions) {
+  const std::string path = WriteText("lander_as_run.yaml", kText);
+  const std::vector<std::string> sets = {"wind.vertical=0.5", "success.time_limit=90"};
+  for (uint64_t seed : {1ull, 42ull}) {
+    const LoadResult ran = LoadScenario(path, sets, seed);
+    ASSERT_TRUE(ran.ok()) << All(ran);
+    const std::string yaml = ScenarioAsRunYaml(path, sets, *ran.scenario, true);
+    ASSERT_FALSE(yaml.empty());
+    const LoadResult again = LoadScenarioText(yaml, "as_run.yaml");
+    ASSERT_TRUE(again.ok()) << All(again) << "\n" << yaml;
+    const std::vector<double> a = Drawn(*ran.scenario), b = Drawn(*again.scenario);
+    ASSERT_EQ(a.size(), b.size());
+    // exact numbers in the text; the wind goes through speed and direction, a few ulp
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-12 * (1 + std::abs(a[i])));
+    EXPECT_EQ(again.scenario->sim.seed, seed);
+    EXPECT_DOUBLE_EQ(again.scenario->sim.wind.steady_W.z(), 0.5);
+    EXPECT_DOUBLE_EQ(again.scenario->success.time_limit_s, 90.0);
+    // the changed keys say where they came from
+    EXPECT_NE(yaml.find("# --set"), std::string::npos) << yaml;
+    EXPECT_NE(yaml.find("# randomize: drawn from seed " + std::to_string(seed)), std::string::npos)
+        << yaml;
+  }
+}
+
+TEST(ScenarioAsRun, WithoutASeedItIsTheFileWithItsOverrides) {
+  const std::string path = WriteText("lander_as_run_plain.yaml", kText);
+  const LoadResult ran = LoadScenario(path, {"world.seed=9"});
+  ASSERT_TRUE(ran.ok()) << All(ran);
+  const std::string yaml = ScenarioAsRunYaml(path, {"world.seed=9"}, *ran.scenario, false);
+  EXPECT_EQ(yaml.find("randomize: drawn"), std::string::npos) << yaml;
+  const LoadResult again = LoadScenarioText(yaml, "as_run.yaml");
+  ASSERT_TRUE(again.ok()) << All(again) << "\n" << yaml;
+  EXPECT_EQ(again.scenario->world.spec.seed, 9u);
+  EXPECT_EQ(Drawn(*again.scenario), Drawn(*ran.scenario));
 }
 
 }  // namespace

@@ -31,3 +31,11 @@ add_test(NAME scenario.run_is_deterministic
           --set world.size_x=30 --set world.size_y=30 --set world.ground_cell=0.2
           --set depth.render.shadows=false)
 set_tests_properties(scenario.run_is_deterministic PROPERTIES LABELS scenario TIMEOUT 900)
+
+# the episode page (report.html) of a short flight, rendered in headless Chromium; the screenshot
+# stays in the build tree: build/tests/scenarios/episode_page/report.png
+add_test(NAME scenario.episode_page_in_chromium
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/episode_page_test.sh $<TARGET_FILE:lander>
+          ${PROJECT_SOURCE_DIR}/tests/montecarlo/tiny.yaml ${PROJECT_SOURCE_DIR}/tests/browser
+          ${CMAKE_CURRENT_BINARY_DIR}/episode_page 2)
+set_tests_properties(scenario.episode_page_in_chromium PROPERTIES LABELS scenario TIMEOUT 600)

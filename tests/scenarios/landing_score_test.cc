@@ -4,7 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <set>
 
+#include "app/run/criteria.h"
 #include "app/run/landing_monitor.h"
 
 namespace lander::run {
@@ -157,6 +160,118 @@ TEST(LandingScore, EachCriterionFailsWithItsReason) {
   LandingObservation outside = GoodLanding();
   outside.target_W = outside.touchdown_p_W = outside.settled_p_W = Eigen::Vector3d(50, 0, 0);
   EXPECT_EQ(ScoreLanding(outside, flat, criteria).reason, FailureReason::kSlope);
+}
+
+// the first criterion of the table that does not pass is the grader's reason
+FailureReason FirstFailed(const std::vector<Criterion>& table) {
+  for (const Criterion& c : table) {
+    if (!c.passed) return c.reason;
+  }
+  return FailureReason::kNone;
+}
+
+TEST(SuccessCriteriaTable, ItsFirstFailureIsTheScoresReasonInEveryCase) {
+  const worlds::GroundTruth flat = Plane(0.0), steep = Plane(20.0);
+  const SuccessCriteria limits;
+  std::vector<std::pair<LandingObservation, const worlds::GroundTruth*>> cases;
+  cases.emplace_back(GoodLanding(), &flat);
+  cases.emplace_back(GoodLanding(), &steep);
+  LandingObservation o = GoodLanding();
+  o.impact_speed = 1.5;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.max_bounce = 0.2;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.settled_q_W_B = Eigen::AngleAxisd(25 * kDeg, Eigen::Vector3d::UnitY());
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.touchdown_p_W = o.settled_p_W = Eigen::Vector3d(3, 2, 0);
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.crash_contact = true;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.leg_contact = true;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.target = TargetKind::kNone;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.touched_down = false;
+  o.settled = false;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.settled = false;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.motors_off_time = limits.time_limit_s + 1.0;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.contacts_dropped = true;
+  o.crash_contact = true;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.diverged = true;
+  cases.emplace_back(o, &flat);
+  o = GoodLanding();
+  o.target_W = o.touchdown_p_W = o.settled_p_W = Eigen::Vector3d(50, 0, 0);  // off the map
+  cases.emplace_back(o, &flat);
+
+  std::set<FailureReason> seen;
+  for (const auto& [observation, truth] : cases) {
+    const LandingScore score = ScoreLanding(observation, *truth, limits);
+    const std::vector<Criterion> table = SuccessCriteriaTable(observation, score, limits);
+    EXPECT_EQ(FirstFailed(table), score.reason) << score.detail;
+    seen.insert(score.reason);
+  }
+  // every reason but protrusion and roughness (no analytic plane has them) was met
+  EXPECT_GE(seen.size(), 11u);
+}
+
+TEST(SuccessCriteriaTable, EachThresholdIsTheScenariosAndEachMeasureTheScores) {
+  const worlds::GroundTruth gentle = Plane(10.0);
+  SuccessCriteria limits;
+  limits.max_slope_deg = 12.0;
+  limits.max_impact_speed_mps = 0.7;
+  const LandingObservation o = GoodLanding();
+  const LandingScore score = ScoreLanding(o, gentle, limits);
+  const std::vector<Criterion> table = SuccessCriteriaTable(o, score, limits);
+  ASSERT_EQ(table.size(), 15u);
+  std::map<std::string, const Criterion*> by_name;
+  for (const Criterion& c : table) by_name[c.name] = &c;
+  ASSERT_EQ(by_name.size(), table.size()) << "names are unique";
+  EXPECT_DOUBLE_EQ(by_name["slope"]->measured, score.slope_deg);
+  EXPECT_DOUBLE_EQ(by_name["slope"]->threshold, 12.0);
+  EXPECT_EQ(by_name["slope"]->unit, "deg");
+  EXPECT_DOUBLE_EQ(by_name["impact_speed"]->measured, 0.3);
+  EXPECT_DOUBLE_EQ(by_name["impact_speed"]->threshold, 0.7);
+  EXPECT_DOUBLE_EQ(by_name["touchdown_error"]->measured, score.touchdown_error_m);
+  EXPECT_TRUE(by_name["no_crash"]->condition);
+  EXPECT_TRUE(std::isnan(by_name["no_crash"]->threshold));
+  for (const Criterion& c : table) EXPECT_TRUE(c.passed) << c.name;
+  EXPECT_TRUE(score.success);
+
+  // in result.json: a condition's measured is a bool and its threshold null
+  const nlohmann::ordered_json json = CriteriaJson(table);
+  ASSERT_EQ(json.size(), table.size());
+  EXPECT_EQ(json[2]["name"], "no_crash");
+  EXPECT_EQ(json[2]["measured"], true);
+  EXPECT_TRUE(json[2]["threshold"].is_null());
+  EXPECT_EQ(json[11]["name"], "slope");
+  EXPECT_DOUBLE_EQ(json[11]["threshold"].get<double>(), 12.0);
+  EXPECT_EQ(json[11]["reason"], "slope");
+}
+
+TEST(SuccessCriteriaTable, EveryReasonHasWords) {
+  for (FailureReason r :
+       {FailureReason::kDiverged, FailureReason::kContactsDropped, FailureReason::kCrash,
+        FailureReason::kNotOnFeet, FailureReason::kNoSite, FailureReason::kTimeout,
+        FailureReason::kHardImpact, FailureReason::kBounce, FailureReason::kTilt,
+        FailureReason::kSlope, FailureReason::kProtrusion, FailureReason::kRough,
+        FailureReason::kOffTarget})
+    EXPECT_GT(std::string(ExplainReason(r)).size(), 20u) << ToString(r);
+  EXPECT_STREQ(ExplainReason(FailureReason::kNone), "");
 }
 
 TEST(LandingScore, ReasonNamesAreStable) {

@@ -48,6 +48,8 @@ expect_bad "--set #1:[0-9]+:[0-9]+: .*did you mean" "$good" --set success.time_l
 expect_bad "--set #1:[0-9]+:[0-9]+: .*time_limit" "$good" --set success.time_limit=-5
 # a bad --seed is the command line's error
 expect_bad "--seed" "$good" --seed minus-one
+# a page format that does not exist
+expect_bad "--report" "$good" --report pdf
 # a world mesh that is not a mesh
 printf 'not a mesh\n' >"$work/broken.obj"
 printf 'name: broken\nworld:\n  mesh:\n    file: broken.obj\n' >"$work/mesh.yaml"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# same scenario + same seed => the same result.json (all but "timing") and the same telemetry.csv,
-# byte for byte; a run into an existing directory keeps the caller's files there.
+# same scenario + same seed => the same result.json (all but "timing"), the same telemetry.csv and
+# the same report.html (all but its timing block), byte for byte; a run into an existing directory keeps the caller's files there.
 # usage: run_determinism_test.sh LANDER SCENARIO [--set k=v]...
 set -u
 lander=$1
@@ -17,7 +17,7 @@ for run in a b; do
   fi
 done
 for run in a b; do
-  for f in result.json telemetry.csv map.png; do
+  for f in result.json telemetry.csv map.png report.html; do
     [ -s "$work/$run/$f" ] || { echo "FAIL: run $run wrote no $f"; exit 1; }
   done
   [ -e "$work/$run.partial" ] && { echo "FAIL: $run.partial left behind"; exit 1; }
@@ -32,4 +32,8 @@ fi
 if ! cmp "$work/a/telemetry.csv" "$work/b/telemetry.csv"; then
   echo "FAIL: telemetry.csv differs"; exit 1
 fi
-echo "ok: identical result.json (without timing) and telemetry.csv over $(wc -l <"$work/a/telemetry.csv") rows"
+strip_timing() { sed '/^<!-- timing -->$/,/^<!-- \/timing -->$/d' "$1"; }
+if ! cmp <(strip_timing "$work/a/report.html") <(strip_timing "$work/b/report.html"); then
+  echo "FAIL: report.html differs outside its timing block"; exit 1
+fi
+echo "ok: identical result.json (without timing), report.html (without timing) and telemetry.csv over $(wc -l <"$work/a/telemetry.csv") rows"
