@@ -50,6 +50,11 @@ expect_bad "--set #1:[0-9]+:[0-9]+: .*time_limit" "$good" --set success.time_lim
 expect_bad "--seed" "$good" --seed minus-one
 # a page format that does not exist
 expect_bad "--report" "$good" --report pdf
+# the page without gnuplot: said before the flight, with the way out (PATH holds only the tools
+# this script uses)
+mkdir -p "$work/bin"
+for tool in grep cat head rm; do ln -sf "$(command -v "$tool")" "$work/bin/$tool"; done
+PATH="$work/bin" expect_bad "gnuplot.*--report none" "$good"
 # a world mesh that is not a mesh
 printf 'not a mesh\n' >"$work/broken.obj"
 printf 'name: broken\nworld:\n  mesh:\n    file: broken.obj\n' >"$work/mesh.yaml"
