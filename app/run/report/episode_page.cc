@@ -1,9 +1,7 @@
 #include "app/run/report/episode_page.h"
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <future>
 #include <sstream>
 
