@@ -18,5 +18,6 @@ add_subdirectory(scenario)
 add_subdirectory(scenarios)
 add_subdirectory(montecarlo)
 add_subdirectory(slurm)
+add_subdirectory(page)
 
 add_subdirectory(layering)

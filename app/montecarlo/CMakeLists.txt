@@ -12,7 +12,6 @@ lander_add_module(montecarlo
     episode_record.cc
     gate.cc
     junit.cc
-    plot_axes.cc
     plots.cc
     program_run.cc
     progress.cc
@@ -24,5 +23,5 @@ lander_add_module(montecarlo
     statistics.cc
     submit_record.cc
     summary.cc
-  DEPS lander::core lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core opencv_imgproc
-    opencv_imgcodecs tinyxml2::tinyxml2)
+  DEPS lander::core lander::page lander::worlds nlohmann_json::nlohmann_json Eigen3::Eigen opencv_core
+    opencv_imgproc opencv_imgcodecs tinyxml2::tinyxml2)
