@@ -2,13 +2,15 @@
 add_library(lander_cli STATIC
   detect_command.cc
   fly_command.cc
+  mc_checks.cc
   mc_command.cc
+  mc_slurm_command.cc
   run_command.cc
   validate_command.cc
   vector_option.cc
   world_command.cc)
 target_link_libraries(lander_cli PUBLIC lander::sim CLI11::CLI11)
-target_link_libraries(lander_cli PRIVATE lander::fly lander::montecarlo lander::perception
+target_link_libraries(lander_cli PRIVATE lander::fly lander::montecarlo lander::page lander::perception
   lander::render lander::run lander::scenario lander::worlds opencv_imgcodecs opencv_imgproc)
 target_compile_options(lander_cli PRIVATE ${LANDER_WARNINGS})
 
