@@ -30,6 +30,15 @@ Criterion AtMost(const char* name, const char* what, double measured, double thr
   return c;
 }
 
+// measured must reach threshold; NaN (not measured) fails
+Criterion AtLeast(const char* name, const char* what, double measured, double threshold,
+                  const char* unit, FailureReason reason) {
+  Criterion c = AtMost(name, what, measured, threshold, unit, reason);
+  c.at_least = true;
+  c.passed = measured >= threshold;
+  return c;
+}
+
 nlohmann::ordered_json Number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
 }
@@ -41,7 +50,7 @@ std::vector<Criterion> SuccessCriteriaTable(const LandingObservation& o, const L
   using R = FailureReason;
   const double nan = Criterion::kNaN;
   const bool down = o.touched_down;
-  return {
+  std::vector<Criterion> table = {
       Condition("physics_finite", "the physics state stayed finite", !o.diverged, R::kDiverged),
       Condition("contacts_complete", "no contact was dropped (the contact buffer held them all)",
                 !o.contacts_dropped, R::kContactsDropped),
@@ -72,6 +81,20 @@ std::vector<Criterion> SuccessCriteriaTable(const LandingObservation& o, const L
                                              : "touchdown distance from the chosen site",
              score.touchdown_error_m, limits.max_touchdown_error_m, "m", R::kOffTarget),
   };
+  if (limits.on_target) {
+    // without a designated structure (or a touchdown) neither was measured
+    const bool measured = score.target_id >= 0 && down;
+    Criterion in = Condition("on_structure",
+                             "at rest inside the designated structure's ground-truth footprint",
+                             score.inside_target, R::kOffStructure);
+    if (!measured) in.measured = nan;
+    table.push_back(in);
+    table.push_back(AtLeast("height_above_ground",
+                            "feet at rest above the street round the designated structure",
+                            measured ? score.height_above_ground_m : nan,
+                            limits.min_height_above_ground_m, "m", R::kOffStructure));
+  }
+  return table;
 }
 
 nlohmann::ordered_json CriteriaJson(const std::vector<Criterion>& table) {
@@ -82,6 +105,8 @@ nlohmann::ordered_json CriteriaJson(const std::vector<Criterion>& table) {
          {"what", c.what},
          {"measured", c.condition ? nlohmann::ordered_json(c.measured == 1.0) : Number(c.measured)},
          {"threshold", c.condition ? nlohmann::ordered_json() : Number(c.threshold)},
+         {"comparison", c.condition ? nlohmann::ordered_json()
+                                    : nlohmann::ordered_json(c.at_least ? ">=" : "<=")},
          {"unit", c.unit},
          {"passed", c.passed},
          {"reason", ToString(c.reason)}});
@@ -129,6 +154,9 @@ const char* ExplainReason(FailureReason reason) {
              "the roughness limit.";
     case FailureReason::kOffTarget:
       return "The vehicle touched down farther from its landing target than the limit.";
+    case FailureReason::kOffStructure:
+      return "The landing was sound but not on the designated structure: at rest outside its "
+             "footprint, or not high enough above the street round it.";
   }
   return "";
 }

@@ -22,6 +22,9 @@ struct Criterion {
   bool condition = false;
   double measured = kNaN;   // NaN: not measured (the run never got that far)
   double threshold = kNaN;  // the limit measured must not exceed; NaN for a condition
+  // the threshold is a floor, not a ceiling: measured must be at least it (the height above the
+  // street on a designated structure)
+  bool at_least = false;
   std::string unit;         // of measured and threshold ("" for a condition)
   bool passed = false;
   // what the run fails with when this is the first criterion that did not pass
@@ -29,13 +32,15 @@ struct Criterion {
 };
 
 // every criterion of ScoreLanding, in the order it applies them: the first one not passed is the
-// score's reason (kNone when all pass)
+// score's reason (kNone when all pass). with criteria.on_target two more close it: the rest point
+// inside the designated structure's footprint, and high enough above the street round it
 std::vector<Criterion> SuccessCriteriaTable(const LandingObservation& observation,
                                             const LandingScore& score,
                                             const SuccessCriteria& criteria);
 
 // the table for result.json: name, what, measured (a number, a bool for a condition, null when
-// not measured), threshold (null for a condition), unit, passed, reason
+// not measured), threshold (null for a condition), comparison ("<=", ">=", null for a
+// condition), unit, passed, reason
 nlohmann::ordered_json CriteriaJson(const std::vector<Criterion>& table);
 
 // a failure reason in words for a reader ("the vehicle landed too hard"), "" for kNone

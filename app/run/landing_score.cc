@@ -59,7 +59,7 @@ const std::vector<FailureReason>& AllFailureReasons() {
       FailureReason::kCrash,   FailureReason::kNotOnFeet,  FailureReason::kNoSite,
       FailureReason::kTimeout, FailureReason::kHardImpact, FailureReason::kBounce,
       FailureReason::kTilt,    FailureReason::kSlope,      FailureReason::kProtrusion,
-      FailureReason::kRough,   FailureReason::kOffTarget};
+      FailureReason::kRough,   FailureReason::kOffTarget,  FailureReason::kOffStructure};
   return reasons;
 }
 
@@ -93,7 +93,8 @@ LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth
     score.protrusion_m = truth.ProtrusionAt(rest.x(), rest.y());
     if (structure) {
       score.height_above_ground_m = rest.z() - structure->ground_height;
-      score.on_target = structure->Contains(rest.head<2>()) &&
+      score.inside_target = structure->Contains(rest.head<2>());
+      score.on_target = score.inside_target &&
                         score.height_above_ground_m >= criteria.min_height_above_ground_m;
     }
   }
@@ -167,8 +168,7 @@ LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth
     char text[200];
     if (!structure) {
       std::snprintf(text, sizeof(text), "no designated structure to land on");
-    } else if (!structure->Contains(
-                   (o.settled ? o.settled_p_W : o.touchdown_p_W).head<2>())) {
+    } else if (!score.inside_target) {
       std::snprintf(text, sizeof(text), "at rest outside the footprint of structure %d (%s)",
                     structure->id, worlds::ToString(structure->kind));
     } else {

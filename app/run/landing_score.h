@@ -107,6 +107,7 @@ struct LandingScore {
   // the rest point (touchdown when it never settled) lies inside its footprint and at least
   // success.min_height_above_ground above the street round it
   bool on_target = false;
+  bool inside_target = false;  // the rest point lies inside its footprint (at any height)
   double height_above_ground_m = kNaN;  // m, of the feet at rest above that street
 };
 

@@ -106,7 +106,9 @@ void CriteriaTable(std::ostringstream& h, const Json& criteria, const LandingSco
       << Escape(c["what"].get<std::string>()) << "</td><td class=\"measured\" data-value=\""
       << DataValue(c["measured"]) << "\">" << JsonFigure(c["measured"])
       << "</td><td class=\"threshold\" data-value=\"" << DataValue(c["threshold"]) << "\">"
-      << (c["threshold"].is_null() ? "must hold" : "≤ " + JsonFigure(c["threshold"]))
+      << (c["threshold"].is_null()
+              ? "must hold"
+              : (c.value("comparison", "<=") == ">=" ? "≥ " : "≤ ") + JsonFigure(c["threshold"]))
       << "</td><td class=\"l\">" << Escape(c["unit"].get<std::string>())
       << "</td><td class=\"l verdict\" data-passed=\"" << (passed ? "true" : "false") << "\">"
       << verdict << "</td></tr>\n";
