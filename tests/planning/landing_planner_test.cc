@@ -159,7 +159,9 @@ TEST(LandingPlanner, SameSeedGivesTheSamePlan) {
 TEST(LandingPlanner, NoPathCasesGiveTheirStatus) {
   std::vector<Box> boxes = GroundAndWall(10.0, 5.0, 20.0, 0.0, 0.0);
   boxes.push_back({{24, -1, 2.5}, {26, 1, 3.5}});   // a slab 2.5 m above the site (25, 0)
-  boxes.push_back({{-5.5, 3, 0}, {-5, 3.5, 1.5}});  // a post 0.75 m beside the site (-6.25, 3.25)
+  // a post 0.5 m beside the site (-6, 3.25): inside the descent column's clearance (vehicle
+  // radius + descent margin, 0.65 m) at every height, above the post too
+  boxes.push_back({{-5.5, 3, 0}, {-5, 3.5, 1.5}});
   // a closed shell around the site (0.25, -8.25): a courtyard with a roof
   boxes.push_back({{-3, -11, 0}, {3.5, -10.5, 6}});
   boxes.push_back({{-3, -6, 0}, {3.5, -5.5, 6}});
@@ -176,7 +178,8 @@ TEST(LandingPlanner, NoPathCasesGiveTheirStatus) {
   EXPECT_EQ(in_wall.status, LandingPlanStatus::kStartInvalid) << in_wall.message;
   const LandingPlan under_slab = PlanLanding(tree, start, {25, 0, 0}, options);
   EXPECT_EQ(under_slab.status, LandingPlanStatus::kGoalInvalid) << under_slab.message;
-  const LandingPlan beside_post = PlanLanding(tree, start, {-6.25, 3.25, 0}, options);
+  ASSERT_LT(0.5, options.collision.DescentClearanceRadius());
+  const LandingPlan beside_post = PlanLanding(tree, start, {-6.0, 3.25, 0}, options);
   EXPECT_EQ(beside_post.status, LandingPlanStatus::kDescentBlocked) << beside_post.message;
   const LandingPlan enclosed = PlanLanding(tree, start, {0.25, -8.25, 0}, options);
   EXPECT_EQ(enclosed.status, LandingPlanStatus::kNoPath) << enclosed.message;
