@@ -31,8 +31,8 @@ struct Criterion {
   FailureReason reason = FailureReason::kNone;
 };
 
-// every criterion of ScoreLanding, in the order it applies them: the first one not passed is the
-// score's reason (kNone when all pass). with criteria.on_target two more close it: the rest point
+// every criterion of a landing, in order: ScoreLanding's reason is the first one not passed (kNone
+// when all pass); score holds the measures (ScoreLanding fills them before it calls this). with criteria.on_target two more close it: the rest point
 // inside the designated structure's footprint, and high enough above the street round it
 std::vector<Criterion> SuccessCriteriaTable(const LandingObservation& observation,
                                             const LandingScore& score,

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/run/criteria.h"
+
 namespace lander::run {
 namespace {
 
@@ -13,6 +15,60 @@ std::string Over(const char* what, double value, double limit, const char* unit)
   char text[160];
   std::snprintf(text, sizeof(text), "%s %.3g %s > limit %.3g %s", what, value, unit, limit, unit);
   return text;
+}
+
+// the one line a failed criterion leaves in result.json's "detail": its figure against its limit
+std::string Detail(const Criterion& c, const LandingObservation& o, const LandingScore& score,
+                   const worlds::Structure* structure, const SuccessCriteria& criteria) {
+  char text[200];
+  switch (c.reason) {
+    case FailureReason::kDiverged:
+      return "the physics state became non-finite";
+    case FailureReason::kContactsDropped:
+      return "the contact buffer overflowed: contacts were dropped, the run is void";
+    case FailureReason::kCrash:
+      std::snprintf(text, sizeof(text), "%s touched the world at t = %.2f s", o.crash_part.c_str(),
+                    o.crash_time);
+      return text;
+    case FailureReason::kNotOnFeet:
+      return "a gear strut touched the world";
+    case FailureReason::kNoSite:
+      return "no landing site was chosen";
+    case FailureReason::kTimeout:
+      if (c.name == "touched_down") return "no touchdown within the time limit";
+      if (c.name == "settled") return "the run ended before the vehicle settled";
+      return std::isnan(o.motors_off_time) ? "the motors did not stop after the touchdown"
+                                           : Over("motors off at", c.measured, c.threshold, "s");
+    case FailureReason::kHardImpact:
+      return Over("impact speed", c.measured, c.threshold, "m/s");
+    case FailureReason::kBounce:
+      return Over("lift-off after touchdown", c.measured, c.threshold, "m");
+    case FailureReason::kTilt:
+    case FailureReason::kSlope:
+    case FailureReason::kProtrusion:
+    case FailureReason::kRough:
+      return Over(c.name.c_str(), c.measured, c.threshold, c.unit.c_str());
+    case FailureReason::kOffTarget:
+      return Over(o.target == TargetKind::kLaunch ? "distance to the launch point"
+                                                  : "distance to the chosen site",
+                  c.measured, c.threshold, "m");
+    case FailureReason::kOffStructure:
+      if (!structure) {
+        std::snprintf(text, sizeof(text), "no designated structure to land on");
+      } else if (!score.inside_target) {
+        std::snprintf(text, sizeof(text), "at rest outside the footprint of structure %d (%s)",
+                      structure->id, worlds::ToString(structure->kind));
+      } else {
+        std::snprintf(text, sizeof(text),
+                      "at rest %.2f m above the street round structure %d < %.2f m",
+                      score.height_above_ground_m, structure->id,
+                      criteria.min_height_above_ground_m);
+      }
+      return text;
+    case FailureReason::kNone:
+      break;
+  }
+  return "";
 }
 
 }  // namespace
@@ -100,84 +156,15 @@ LandingScore ScoreLanding(const LandingObservation& o, const worlds::GroundTruth
   }
   if (o.settled) score.tilt_deg = TiltDeg(o.settled_q_W_B);
 
-  auto fail = [&](FailureReason reason, std::string detail) {
+  // the criteria are one list (criteria.cc, also result.json's and the page's table): the first
+  // that does not hold is the reason
+  for (const Criterion& c : SuccessCriteriaTable(o, score, criteria)) {
+    if (c.passed) continue;
     score.success = false;
-    score.error = IsError(reason);
-    score.reason = reason;
-    score.detail = std::move(detail);
+    score.error = IsError(c.reason);
+    score.reason = c.reason;
+    score.detail = Detail(c, o, score, structure, criteria);
     return score;
-  };
-  // a void run first: whatever else it shows was computed on broken physics
-  if (o.diverged) return fail(FailureReason::kDiverged, "the physics state became non-finite");
-  if (o.contacts_dropped) {
-    return fail(FailureReason::kContactsDropped,
-                "the contact buffer overflowed: contacts were dropped, the run is void");
-  }
-  if (o.crash_contact) {
-    char text[160];
-    std::snprintf(text, sizeof(text), "%s touched the world at t = %.2f s", o.crash_part.c_str(),
-                  o.crash_time);
-    return fail(FailureReason::kCrash, text);
-  }
-  if (o.leg_contact) return fail(FailureReason::kNotOnFeet, "a gear strut touched the world");
-  if (o.target == TargetKind::kNone) {
-    return fail(FailureReason::kNoSite, "no landing site was chosen");
-  }
-  if (!o.touched_down) return fail(FailureReason::kTimeout, "no touchdown within the time limit");
-  if (!(o.impact_speed <= criteria.max_impact_speed_mps)) {
-    return fail(FailureReason::kHardImpact,
-                Over("impact speed", o.impact_speed, criteria.max_impact_speed_mps, "m/s"));
-  }
-  if (!(o.max_bounce <= criteria.max_bounce_height_m)) {
-    return fail(FailureReason::kBounce,
-                Over("lift-off after touchdown", o.max_bounce, criteria.max_bounce_height_m, "m"));
-  }
-  if (!(o.motors_off_time <= criteria.time_limit_s)) {
-    return fail(FailureReason::kTimeout,
-                std::isnan(o.motors_off_time)
-                    ? "the motors did not stop after the touchdown"
-                    : Over("motors off at", o.motors_off_time, criteria.time_limit_s, "s"));
-  }
-  if (!o.settled) {
-    return fail(FailureReason::kTimeout, "the run ended before the vehicle settled");
-  }
-  if (!(score.tilt_deg <= criteria.max_tilt_deg)) {
-    return fail(FailureReason::kTilt, Over("tilt", score.tilt_deg, criteria.max_tilt_deg, "deg"));
-  }
-  // NaN: the footprint leaves the mapped surface, which is no better than failing the limit
-  if (!(score.slope_deg <= criteria.max_slope_deg)) {
-    return fail(FailureReason::kSlope,
-                Over("slope", score.slope_deg, criteria.max_slope_deg, "deg"));
-  }
-  // something standing up under the rotors first; then a surface that falls away or is uneven
-  if (!(score.protrusion_m <= criteria.max_protrusion_m)) {
-    return fail(FailureReason::kProtrusion,
-                Over("protrusion", score.protrusion_m, criteria.max_protrusion_m, "m"));
-  }
-  if (!(score.roughness_m <= criteria.max_roughness_m)) {
-    return fail(FailureReason::kRough,
-                Over("roughness", score.roughness_m, criteria.max_roughness_m, "m"));
-  }
-  if (!(score.touchdown_error_m <= criteria.max_touchdown_error_m)) {
-    return fail(FailureReason::kOffTarget,
-                Over(o.target == TargetKind::kLaunch ? "distance to the launch point"
-                                                     : "distance to the chosen site",
-                     score.touchdown_error_m, criteria.max_touchdown_error_m, "m"));
-  }
-  if (criteria.on_target && !score.on_target) {
-    char text[200];
-    if (!structure) {
-      std::snprintf(text, sizeof(text), "no designated structure to land on");
-    } else if (!score.inside_target) {
-      std::snprintf(text, sizeof(text), "at rest outside the footprint of structure %d (%s)",
-                    structure->id, worlds::ToString(structure->kind));
-    } else {
-      std::snprintf(text, sizeof(text),
-                    "at rest %.2f m above the street round structure %d < %.2f m",
-                    score.height_above_ground_m, structure->id,
-                    criteria.min_height_above_ground_m);
-    }
-    return fail(FailureReason::kOffStructure, text);
   }
   score.success = true;
   score.reason = FailureReason::kNone;
