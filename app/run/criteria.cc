@@ -103,7 +103,9 @@ nlohmann::ordered_json CriteriaJson(const std::vector<Criterion>& table) {
     list.push_back(
         {{"name", c.name},
          {"what", c.what},
-         {"measured", c.condition ? nlohmann::ordered_json(c.measured == 1.0) : Number(c.measured)},
+         {"measured", c.condition && !std::isnan(c.measured)
+                          ? nlohmann::ordered_json(c.measured == 1.0)
+                          : Number(c.measured)},
          {"threshold", c.condition ? nlohmann::ordered_json() : Number(c.threshold)},
          {"comparison", c.condition ? nlohmann::ordered_json()
                                     : nlohmann::ordered_json(c.at_least ? ">=" : "<=")},

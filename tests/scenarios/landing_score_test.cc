@@ -509,7 +509,9 @@ TEST(OnTarget, TheCriteriaTableNamesTheStructuresCriteria) {
   EXPECT_EQ(none.reason, FailureReason::kOffStructure);
   const std::vector<Criterion> blind = SuccessCriteriaTable(on_roof, none, criteria);
   EXPECT_EQ(FirstFailed(blind), FailureReason::kOffStructure);
+  EXPECT_TRUE(std::isnan(blind[15].measured));
   EXPECT_TRUE(std::isnan(blind[16].measured));
+  EXPECT_TRUE(CriteriaJson(blind)[15]["measured"].is_null());
 }
 
 }  // namespace
@@ -657,7 +659,9 @@ TEST(OnTarget, TheCriteriaTableNamesTheStructuresCriteria) {
   EXPECT_EQ(none.reason, FailureReason::kOffStructure);
   const std::vector<Criterion> blind = SuccessCriteriaTable(on_roof, none, criteria);
   EXPECT_EQ(FirstFailed(blind), FailureReason::kOffStructure);
+  EXPECT_TRUE(std::isnan(blind[15].measured));
   EXPECT_TRUE(std::isnan(blind[16].measured));
+  EXPECT_TRUE(CriteriaJson(blind)[15]["measured"].is_null());
 }
 
 }  // namespace
