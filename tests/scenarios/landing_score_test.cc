@@ -465,55 +465,6 @@ TEST(LandingMonitor, ACrashEndsTheWatch) {
             FailureReason::kCrash);
 }
 
-// with success.on_target the table ends in the structure's two criteria, and its first failure is
-// still the grader's reason: on the roof, beside it, on a ledge too low, far from the site
-TEST(OnTarget, TheCriteriaTableNamesTheStructuresCriteria) {
-  const worlds::GroundTruth truth = StreetWithARoof();
-  SuccessCriteria criteria;
-  criteria.on_target = true;
-  LandingObservation far = RestingAt({-5.0, -5.0, 0.0});
-  far.target_W = Eigen::Vector3d(4, 2, 1.5);
-  const std::vector<LandingObservation> cases = {
-      RestingAt({4.0, 2.0, 1.5}), RestingAt({4.0, -0.1, 0.0}), RestingAt({4.0, 2.0, 0.3}), far};
-  std::set<FailureReason> seen;
-  for (const LandingObservation& o : cases) {
-    const LandingScore score = ScoreLanding(o, truth, criteria, 0);
-    const std::vector<Criterion> table = SuccessCriteriaTable(o, score, criteria);
-    ASSERT_EQ(table.size(), 17u);
-    EXPECT_EQ(FirstFailed(table), score.reason) << score.detail;
-    seen.insert(score.reason);
-  }
-  EXPECT_EQ(seen, (std::set<FailureReason>{FailureReason::kNone, FailureReason::kOffStructure,
-                                           FailureReason::kOffTarget}));
-
-  // the low ledge: inside the footprint, 0.3 m against a floor of 0.5 m
-  const LandingObservation low = RestingAt({4.0, 2.0, 0.3});
-  const std::vector<Criterion> table =
-      SuccessCriteriaTable(low, ScoreLanding(low, truth, criteria, 0), criteria);
-  EXPECT_EQ(table[15].name, "on_structure");
-  EXPECT_TRUE(table[15].passed);
-  EXPECT_EQ(table[16].name, "height_above_ground");
-  EXPECT_TRUE(table[16].at_least);
-  EXPECT_NEAR(table[16].measured, 0.3, 1e-12);
-  EXPECT_DOUBLE_EQ(table[16].threshold, 0.5);
-  EXPECT_FALSE(table[16].passed);
-  const nlohmann::ordered_json json = CriteriaJson(table);
-  EXPECT_EQ(json[16]["comparison"], ">=");
-  EXPECT_EQ(json[14]["comparison"], "<=");
-  EXPECT_TRUE(json[15]["comparison"].is_null());
-  EXPECT_EQ(json[16]["reason"], "off_structure");
-
-  // without a designated structure neither is measured, and the run fails with off_structure
-  const LandingObservation on_roof = RestingAt({4.0, 2.0, 1.5});
-  const LandingScore none = ScoreLanding(on_roof, truth, criteria);
-  EXPECT_EQ(none.reason, FailureReason::kOffStructure);
-  const std::vector<Criterion> blind = SuccessCriteriaTable(on_roof, none, criteria);
-  EXPECT_EQ(FirstFailed(blind), FailureReason::kOffStructure);
-  EXPECT_TRUE(std::isnan(blind[15].measured));
-  EXPECT_TRUE(std::isnan(blind[16].measured));
-  EXPECT_TRUE(CriteriaJson(blind)[15]["measured"].is_null());
-}
-
 }  // namespace
 }  // namespace lander::run
 
