@@ -158,6 +158,9 @@ void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spe
 
 std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
   RandomStream rng(spec.seed, "worlds/buildings");
+  // the stumps of crushed storeys draw from their own stream: storey_height changes the heights
+  // of the slabs, never where the buildings stand or how many of them fit
+  RandomStream storey_rng(spec.seed, "worlds/buildings/storeys");
   std::vector<Footprint> out;
   for (int b = 0; b < spec.building_count; ++b) {
     Footprint f;
@@ -211,7 +214,8 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
                               Between(rng, -1, 1) * (inner.y() - half.y()));
       const std::string slab = name + "_slab" + std::to_string(k);
       if (spec.storey_height > 0.0) {
-        AddStoreyStumps(layout, rng, spec, slab, f.centre + offset, f.yaw, half, structure);
+        AddStoreyStumps(layout, storey_rng, spec, slab, f.centre + offset, f.yaw, half,
+                        structure);
       }
       if (!flat && Chance(rng, 0.3)) {
         // folded: two halves tilted about the fold line, each dropped on its own
