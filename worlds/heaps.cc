@@ -22,10 +22,22 @@ Eigen::Vector2d InDisc(RandomStream& rng, const Eigen::Vector2d& c, double r) {
   return c + rho * Eigen::Vector2d(std::cos(phi), std::sin(phi));
 }
 
+// drops the group onto the heap unless it would come to rest with its top above the finished
+// heap's height (street_z + heap.height): on a real heap such a piece slides off the peak
+void DropOntoHeap(Layout& layout, const HeapPlan& heap, double street_z, std::vector<Solid> group,
+                  int structure) {
+  const double shift = layout.RestShift(group);
+  double top = -HUGE_VAL;
+  for (const Solid& solid : group) top = std::max(top, solid.Bounds().max().z() + shift);
+  if (top > street_z + heap.height) return;
+  for (Solid& solid : group) solid.Shift(shift);
+  layout.Place(group, structure);
+}
+
 // a slab of the heap: nearly level (the rare landing patches) or tilted within the range, about a
 // random horizontal axis
 void DropHeapSlab(Layout& layout, RandomStream& rng, const WorldSpec& spec, const HeapPlan& heap,
-                  const std::string& name, int structure) {
+                  double street_z, const std::string& name, int structure) {
   const double length = LogBetween(rng, spec.pile_slab_size_min, spec.pile_slab_size_max);
   const Eigen::Vector3d half(0.5 * length, 0.5 * length * Between(rng, 0.5, 1.0),
                              0.5 * Between(rng, 0.15, 0.3));
@@ -39,14 +51,15 @@ void DropHeapSlab(Layout& layout, RandomStream& rng, const WorldSpec& spec, cons
   const Eigen::Quaterniond q =
       Eigen::AngleAxisd(tilt, Eigen::Vector3d(std::cos(axis), std::sin(axis), 0)) *
       Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ());
-  std::vector<Solid> slab{BoxSolid(name, Eigen::Vector3d(xy.x(), xy.y(), 60.0), q, half,
-                                   materials::kSlab)};
-  layout.Drop(slab, structure);
+  DropOntoHeap(layout, heap, street_z,
+               {BoxSolid(name, Eigen::Vector3d(xy.x(), xy.y(), 60.0), q, half, materials::kSlab)},
+               structure);
 }
 
 // a chipped block or a fine piece, lying as loose pieces do
-void DropHeapPiece(Layout& layout, RandomStream& rng, const HeapPlan& heap, double size_min,
-                   double size_max, double spread, const std::string& name, int structure) {
+void DropHeapPiece(Layout& layout, RandomStream& rng, const HeapPlan& heap, double street_z,
+                   double size_min, double size_max, double spread, const std::string& name,
+                   int structure) {
   static const char* kMaterials[] = {materials::kRubble, materials::kConcrete, materials::kBrick,
                                      materials::kRubble};
   const double size = LogBetween(rng, size_min, size_max);
@@ -59,9 +72,10 @@ void DropHeapPiece(Layout& layout, RandomStream& rng, const HeapPlan& heap, doub
   const Planes chipped = ChippedBox(rng, half);
   if (!layout.IsFree(xy, half.norm(), true)) return;
   const Eigen::Vector3d start(xy.x(), xy.y(), 60.0);
-  std::vector<Solid> piece{box ? BoxSolid(name, start, q, half, material)
-                               : PolytopeSolid(layout.scene(), name, start, q, chipped, material)};
-  layout.Drop(piece, structure);
+  DropOntoHeap(layout, heap, street_z,
+               {box ? BoxSolid(name, start, q, half, material)
+                    : PolytopeSolid(layout.scene(), name, start, q, chipped, material)},
+               structure);
 }
 
 }  // namespace
@@ -71,7 +85,7 @@ double HeapPlan::CoreHeight(double x, double y) const {
   const double d = (p - centre).norm();
   if (d >= radius) return 0.0;
   // the main cone and the lumps, the highest wins: ridges where lumps meet, hollows between
-  double z = height * RaisedCosine(d / radius);
+  double z = CoreTop() * RaisedCosine(d / radius);
   for (const Lump& lump : lumps) {
     z = std::max(z, lump.height * RaisedCosine((p - centre - lump.offset).norm() / lump.radius));
   }
@@ -114,7 +128,7 @@ std::vector<HeapPlan> PlanHeaps(const WorldSpec& spec) {
       lump.offset = at * Eigen::Vector2d(std::cos(phi), std::sin(phi));
       lump.radius = Between(rng, 0.25, 0.45) * heap.radius;
       // a little above the main cone where it stands
-      lump.height = heap.height * RaisedCosine(at / heap.radius) * Between(rng, 1.0, 1.25);
+      lump.height = heap.CoreTop() * RaisedCosine(at / heap.radius) * Between(rng, 1.0, 1.25);
       heap.lumps.push_back(lump);
     }
     heap.noise_side = static_cast<int>(std::ceil(2.0 * heap.radius / HeapPlan::kLattice)) + 2;
@@ -143,6 +157,9 @@ void AddHeaps(Layout& layout, const WorldSpec& spec, const std::vector<HeapPlan>
     core.emplace_back(heap.centre.x(), heap.centre.y(),
                       layout.ground().Height(heap.centre.x(), heap.centre.y()));
     layout.AddStructurePoints(structure, core);
+    // the street the heap's height is measured from: its rim
+    double street_z = 0.0;
+    for (int i = 0; i < 32; ++i) street_z += core[i].z() / 32.0;
 
     const double area = M_PI * heap.radius * heap.radius / 100.0;  // in 100 m^2
     const int slabs = static_cast<int>(std::lround(spec.pile_slab_density * area));
@@ -150,14 +167,17 @@ void AddHeaps(Layout& layout, const WorldSpec& spec, const std::vector<HeapPlan>
     const int fine = static_cast<int>(std::lround(spec.pile_fine_density * area));
     // slabs first: the blocks and the fine debris then fall on them too
     for (int i = 0; i < slabs; ++i) {
-      DropHeapSlab(layout, rng, spec, heap, name + "_slab" + std::to_string(i), structure);
+      DropHeapSlab(layout, rng, spec, heap, street_z, name + "_slab" + std::to_string(i),
+                   structure);
     }
     for (int i = 0; i < blocks; ++i) {
-      DropHeapPiece(layout, rng, heap, spec.pile_block_size_min, spec.pile_block_size_max, 0.9,
+      DropHeapPiece(layout, rng, heap, street_z, spec.pile_block_size_min,
+                    spec.pile_block_size_max, 0.9,
                     name + "_block" + std::to_string(i), structure);
     }
     for (int i = 0; i < fine; ++i) {
-      DropHeapPiece(layout, rng, heap, spec.pile_fine_size_min, spec.pile_fine_size_max, 1.0,
+      DropHeapPiece(layout, rng, heap, street_z, spec.pile_fine_size_min,
+                    spec.pile_fine_size_max, 1.0,
                     name + "_fine" + std::to_string(i), structure);
     }
   }

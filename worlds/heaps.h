@@ -14,7 +14,9 @@ namespace lander::worlds {
 struct HeapPlan {
   Eigen::Vector2d centre = Eigen::Vector2d::Zero();  // m, W
   double radius = 0.0;                               // m, where the core meets the street
-  double height = 0.0;                               // m, of the core's main cone
+  // m, of the finished heap above the street: its core's cones stand kCoreShare of it, the
+  // pieces dropped on them make up the rest, and a piece that would rest higher slides off
+  double height = 0.0;
   struct Lump {
     Eigen::Vector2d offset;  // m, from the centre
     double radius, height;   // m
@@ -26,6 +28,8 @@ struct HeapPlan {
   int noise_side = 0;
   static constexpr double kLattice = 1.5;       // m
   static constexpr double kNoiseAmplitude = 0.25;  // m
+  static constexpr double kCoreShare = 0.7;
+  double CoreTop() const { return kCoreShare * height; }  // m, of the main cone
 
   // m, the core's height above the street at (x, y) in W; 0 off the heap
   double CoreHeight(double x, double y) const;

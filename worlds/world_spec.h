@@ -60,7 +60,7 @@ struct WorldSpec {
   int pile_count = 0;                 // heaps (each placed away from the launch pad and the others)
   double pile_size_min = 12.0;        // m, heap diameter range
   double pile_size_max = 20.0;        // m
-  double pile_height_min = 2.5;       // m, height of the core above the street
+  double pile_height_min = 2.5;       // m, height of the finished heap above the street
   double pile_height_max = 5.0;       // m
   double pile_slab_density = 10.0;    // slabs per 100 m^2 of heap
   double pile_slab_size_min = 1.5;    // m, longest side of a slab

@@ -68,11 +68,11 @@ TEST(DebrisPile, LevelPatchesOnTheHeapsAreRare) {
   EXPECT_GE(Quantile(fractions, 0.5), 0.02);
   EXPECT_LE(Quantile(fractions, 0.5), 0.15);
   EXPECT_GE(inside, static_cast<int>(0.9 * fractions.size()));
-  // 10 to 25 m across, 2 to 6 m high (a slab lying on the top may add its length)
+  // 10 to 25 m across, 2 to 6 m high
   EXPECT_GE(Quantile(diameters, 0), 10.0);
   EXPECT_LE(Quantile(diameters, 1), 25.0);
   EXPECT_GE(Quantile(heights, 0), 2.0);
-  EXPECT_LE(Quantile(heights, 1), 6.0 + preset.pile_slab_size_max);
+  EXPECT_LE(Quantile(heights, 1), 6.0);
 }
 
 }  // namespace
