@@ -9,6 +9,7 @@ lander_add_module(render
     depth_mode.cc
     depth_noise.cc
     frustum_cull.cc
+    image_noise.cc
     osmesa_context.cc
     render_options.cc
     stereo_matcher.cc

@@ -46,6 +46,7 @@ std::string StereoRigOptions::Validate() const {
   if (std::string e = noise.Validate(); !e.empty()) return "noise." + e;
   if (std::string e = matcher.Validate(); !e.empty()) return "matcher." + e;
   if (std::string e = render.Validate(); !e.empty()) return "render." + e;
+  if (std::string e = image_noise.Validate(); !e.empty()) return "image_noise." + e;
   return "";
 }
 
@@ -55,9 +56,11 @@ StereoRig::StereoRig(const mjModel* model, const sim::StereoCameraOptions& camer
       renderer_(CheckedModel(model, camera), camera.width, camera.height, options.render),
       left_camera_(renderer_.CameraId(sim::mjcf_names::kStereoLeft)),
       right_camera_(renderer_.CameraId(sim::mjcf_names::kStereoRight)),
-      intrinsics_(msgs::CameraIntrinsics::FromFovy(camera.width, camera.height, model->cam_fovy[left_camera_])),
+      intrinsics_(msgs::CameraIntrinsics::FromFovy(camera.width, camera.height,
+                                                   model->cam_fovy[left_camera_])),
       matcher_(options.matcher),
-      noise_stream_(seed, "render.depth_noise") {
+      noise_stream_(seed, "render.depth_noise"),
+      image_noise_stream_(seed, "render.image_noise") {
   namespace n = sim::mjcf_names;
   const int body = sim::RequireId(model, mjOBJ_BODY, n::kVehicleBody);
   const int left_site = sim::RequireId(model, mjOBJ_SITE, n::kStereoLeft);
@@ -121,6 +124,10 @@ StereoRenderResult StereoRig::Render(mjData* data, double t) {
     out.status = renderer_.Render(data, right_camera_, &frame.right, nullptr);
     if (!out.status.ok()) return out;
   }
+  // what the sensors make of the light: one exposure for the pair, then each view's own noise
+  const double gain = ExposureGain(options_.image_noise, frame.left);
+  AddImageNoise(options_.image_noise, gain, image_noise_stream_, &frame.left);
+  AddImageNoise(options_.image_noise, gain, image_noise_stream_, &frame.right);
 
   switch (options_.depth_mode) {
     case DepthMode::kGroundTruth:

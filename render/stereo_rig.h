@@ -11,6 +11,7 @@
 #include "render/camera_renderer.h"
 #include "render/depth_mode.h"
 #include "render/depth_noise.h"
+#include "render/image_noise.h"
 #include "render/render_options.h"
 #include "render/render_status.h"
 #include "render/stereo_matcher.h"
@@ -26,6 +27,8 @@ struct StereoRigOptions {
   DepthNoiseOptions noise;       // gt_noise only
   StereoMatcherOptions matcher;  // stereo only
   RenderOptions render;          // how the colour views are drawn
+  // the sensors' photometric noise on every colour view, before stereo matching and VO
+  ImageNoiseOptions image_noise;
   // render the right view in the gt modes too; off when nothing downstream reads it (the
   // stereo mode always renders it: its depth is matched from the pair). frame.right is empty
   // when it is not rendered
@@ -47,8 +50,9 @@ struct StereoRenderResult {
 // be a rectified pair.
 class StereoRig {
  public:
-  // `camera` is what the model was built with; `seed` is the scenario seed (the noise draws
-  // from the stream "render.depth_noise"). throws std::invalid_argument for invalid options,
+  // `camera` is what the model was built with; `seed` is the scenario seed (the depth noise
+  // draws from the stream "render.depth_noise", the image noise from "render.image_noise").
+  // throws std::invalid_argument for invalid options,
   // std::runtime_error when the model has no such rig or it is not rectified
   StereoRig(const mjModel* model, const sim::StereoCameraOptions& camera,
             const StereoRigOptions& options, uint64_t seed);
@@ -73,6 +77,7 @@ class StereoRig {
   Eigen::Isometry3d T_B_C_ = Eigen::Isometry3d::Identity();
   StereoMatcher matcher_;
   RandomStream noise_stream_;
+  RandomStream image_noise_stream_;
 };
 
 }  // namespace lander::render

@@ -1,6 +1,8 @@
-# the paper's simulation setup: a collapsed city block, ground-truth depth, the detector with
-# the paper's "sim" weights (c = 0.05, 0.40, 0.40, 0.15, threshold 0.72). the operator sends the
-# planned landing signal a minute in: land at the detected site nearest a point on the block.
+# the paper's simulation setup: a collapsed city block, ground-truth depth and noise-free views
+# (as AirSim gives them), the detector with the paper's "sim" weights (c = 0.05, 0.40, 0.40,
+# 0.15, threshold 0.72). the operator sends the planned landing signal a minute in: land at the
+# detected site nearest a point on the block. the vehicle itself is the realistic one (its
+# autopilot on its own imu, a start from its sensors, compute latencies), as in every scenario.
 name: collapsed_block_sim
 description: paper setup - collapsed block, ground-truth depth, sim weights, planned landing
 seed: 1
@@ -13,6 +15,10 @@ world:
   size_x: 30
   size_y: 30
   ground_cell: 0.2
+
+camera:
+  noise:  # the paper's AirSim views are noise-free renders
+    enabled: false
 
 depth:
   mode: gt

@@ -4,6 +4,7 @@ add_subdirectory(sensors)
 # faults, the lockstep simulator and the mjcf composition. nothing of the application
 lander_add_module(sim
   SOURCES
+    attitude_filter.cc
     camera_options.cc
     contact_monitor.cc
     flight_controller.cc

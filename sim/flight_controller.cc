@@ -18,17 +18,18 @@ std::string FlightControllerOptions::Validate() const {
   if (!IsNonNegative(rate_integral_limit)) {
     return FieldError("rate_integral_limit", rate_integral_limit, "must be >= 0");
   }
-  return "";
+  return Nested("attitude_filter", attitude_filter.Validate());
 }
 
 FlightController::FlightController(const FlightControllerOptions& options,
                                    const VehicleOptions& vehicle)
-    : options_(options), inertia_(vehicle.inertia), mixer_(vehicle) {
-  ValidOrThrow(options, "FlightControllerOptions");
-}
+    : options_(ValidOrThrow(options, "FlightControllerOptions")),
+      inertia_(vehicle.inertia),
+      mixer_(vehicle),
+      filter_(options.attitude_filter) {}
 
 void FlightController::SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint) {
-  setpoint_ = setpoint;
+  pending_.push_back(setpoint);
 }
 
 // tilt-prioritised quaternion attitude control (Brescianini, Hehn and D'Andrea 2013, as in PX4):
@@ -66,18 +67,29 @@ Eigen::Vector3d FlightController::AttitudeLoop(const Eigen::Quaterniond& q_W_B,
   return rate.cwiseMax(-options_.max_rate).cwiseMin(options_.max_rate);
 }
 
-MixResult FlightController::Update(double dt, const Eigen::Quaterniond& q_W_B,
-                                   const Eigen::Vector3d& omega_B) {
+MixResult FlightController::Update(double t, double dt) {
+  while (!pending_.empty() && pending_.front().t <= t) {
+    setpoint_ = pending_.front();
+    pending_.pop_front();
+  }
   using Mode = msgs::AttitudeThrustSetpoint::Mode;
   if (setpoint_.mode == Mode::kMotorsOff) {
     rate_integral_.setZero();
     last_mix_ = MixResult{};
     return last_mix_;
   }
+  // without an attitude (never after the pre-flight alignment) hold the present one on the gyro
+  Eigen::Vector3d rate_desired = Eigen::Vector3d::Zero();
+  if (setpoint_.mode == Mode::kBodyRates) {
+    rate_desired = setpoint_.body_rates_B;
+  } else if (filter_.aligned()) {
+    rate_desired = AttitudeLoop(filter_.q_W_B(), setpoint_.q_W_B);
+  }
+  return RateLoop(dt, rate_desired, filter_.rate_B(), setpoint_.thrust);
+}
 
-  const Eigen::Vector3d rate_desired = setpoint_.mode == Mode::kAttitude
-                                           ? AttitudeLoop(q_W_B, setpoint_.q_W_B)
-                                           : setpoint_.body_rates_B;
+MixResult FlightController::RateLoop(double dt, const Eigen::Vector3d& rate_desired,
+                                     const Eigen::Vector3d& omega_B, double thrust) {
   const Eigen::Vector3d rate_error = rate_desired - omega_B;
 
   // conditional integration (anti-windup): an axis the mixer could not serve last cycle
@@ -97,7 +109,7 @@ MixResult FlightController::Update(double dt, const Eigen::Quaterniond& q_W_B,
   const Eigen::Vector3d torque_B =
       inertia_.cwiseProduct(angular_acceleration) + omega_B.cross(I_omega);
 
-  last_mix_ = mixer_.Mix(setpoint_.thrust, torque_B);
+  last_mix_ = mixer_.Mix(thrust, torque_B);
   return last_mix_;
 }
 

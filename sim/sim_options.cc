@@ -21,6 +21,7 @@ std::string SimOptions::Validate() const {
       {"imu", imu.Validate()},
       {"baro", baro.Validate()},
       {"gps", gps.Validate()},
+      {"mag", mag.Validate()},
       {"battery", battery.Validate()},
       {"link", link.Validate()},
       {"wind", wind.Validate()}};
@@ -28,9 +29,13 @@ std::string SimOptions::Validate() const {
     if (!error.empty()) return Nested(prefix, error);
   }
   // a sensor faster than physics would silently fire at the physics rate instead
-  const std::pair<const char*, double> rates[] = {
-      {"setpoint_rate", setpoint_rate}, {"imu.rate", imu.rate},         {"baro.rate", baro.rate},
-      {"gps.rate", gps.rate},           {"battery.rate", battery.rate}, {"link.rate", link.rate}};
+  const std::pair<const char*, double> rates[] = {{"setpoint_rate", setpoint_rate},
+                                                  {"imu.rate", imu.rate},
+                                                  {"baro.rate", baro.rate},
+                                                  {"gps.rate", gps.rate},
+                                                  {"battery.rate", battery.rate},
+                                                  {"link.rate", link.rate},
+                                                  {"mag.rate", mag.rate}};
   for (const auto& [field, rate] : rates) {
     if (rate > physics_rate) return FieldError(field, rate, "must not exceed physics_rate");
   }

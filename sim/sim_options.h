@@ -10,6 +10,7 @@
 #include "sim/sensors/gps_model.h"
 #include "sim/sensors/imu_model.h"
 #include "sim/sensors/link_model.h"
+#include "sim/sensors/mag_model.h"
 #include "sim/sensors/wind_model.h"
 #include "sim/vehicle_mjcf.h"
 #include "sim/vehicle_options.h"
@@ -18,8 +19,10 @@ namespace lander::sim {
 
 // everything that defines one simulated flight except the world.
 struct SimOptions {
-  uint64_t seed = 0;            // every random stream derives from it (RandomStream)
-  double physics_rate = 500.0;  // Hz, mujoco steps per second; the flight controller runs with it
+  uint64_t seed = 0;  // every random stream derives from it (RandomStream)
+  // Hz, mujoco steps per second; the flight controller and its own imu (sim.imu's noise, the
+  // stream "autopilot.imu") run with it
+  double physics_rate = 500.0;
   double setpoint_rate = 50.0;  // Hz, how often the pilot is asked for a setpoint (<= 100)
   StartPose start;              // where the vehicle rests at t = 0
   // contacts the physics holds per step (mujoco's nconmax, 4 constraint rows each); more are
@@ -32,6 +35,7 @@ struct SimOptions {
   ImuOptions imu;
   BaroOptions baro;
   GpsOptions gps;
+  MagOptions mag;  // one compass on the vehicle: the autopilot and the on-board computer read it
   BatteryOptions battery;
   LinkOptions link;
   WindOptions wind;

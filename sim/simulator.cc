@@ -1,6 +1,8 @@
 #include "sim/simulator.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "core/validation.h"
@@ -13,7 +15,26 @@ int SensorAddress(const mjModel* m, const char* name) {
   return m->sensor_adr[RequireId(m, mjOBJ_SENSOR, name)];
 }
 
+// the autopilot's imu: the on-board imu's noise model, sampled at the physics rate
+ImuOptions AutopilotImu(const SimOptions& options) {
+  ImuOptions imu = options.imu;
+  imu.rate = options.physics_rate;
+  return imu;
+}
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
 }  // namespace
+
+double AttitudeErrorStats::RmsDeg() const {
+  if (samples == 0) return std::numeric_limits<double>::quiet_NaN();
+  return std::sqrt(sum_squared / static_cast<double>(samples)) * kRadToDeg;
+}
+
+double AttitudeErrorStats::MaxDeg() const {
+  if (samples == 0) return std::numeric_limits<double>::quiet_NaN();
+  return max * kRadToDeg;
+}
 
 const char* ToString(SimStatus status) {
   switch (status) {
@@ -41,8 +62,10 @@ Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
       flight_controller_(options.flight_controller, options.vehicle),
       contacts_(model_.get()),
       imu_(options.imu, options.seed),
+      autopilot_imu_(AutopilotImu(options), options.seed, "autopilot.imu"),
       baro_(options.baro, options.seed),
       gps_(options.gps, options.seed),
+      mag_(options.mag, options.seed),
       battery_(options.battery),
       link_(options.link),
       wind_(options.wind, options.seed),
@@ -50,12 +73,45 @@ Simulator::Simulator(const SimOptions& options, const WorldMjcf& world)
   imu_event_ = scheduler_.Add(options.imu.rate);
   baro_event_ = scheduler_.Add(options.baro.rate);
   gps_event_ = scheduler_.Add(options.gps.rate);
+  mag_event_ = scheduler_.Add(options.mag.rate);
   battery_event_ = scheduler_.Add(options.battery.rate);
   link_event_ = scheduler_.Add(options.link.rate);
   camera_event_ = scheduler_.Add(options.camera.rate);
   setpoint_event_ = scheduler_.Add(options.setpoint_rate);
   mj_forward(model_.get(), data_.get());
   ReadTruth();
+  AlignAutopilot();
+}
+
+void Simulator::AlignAutopilot() {
+  const double rate = options_.physics_rate;
+  const double duration = options_.flight_controller.attitude_filter.preflight_time;
+  const int64_t samples = std::max<int64_t>(1, std::llround(duration * rate));
+  // at rest the accelerometer reads +g along the world's up and the gyro nothing (the earth's
+  // rate, 7e-5 rad/s, is below the gyro's noise)
+  const Eigen::Vector3d f_B = truth_.q_W_B.inverse() * Eigen::Vector3d(0.0, 0.0, kGravity);
+  Eigen::Vector3d f_sum = Eigen::Vector3d::Zero(), w_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3d m_sum = Eigen::Vector3d::Zero();
+  int m_count = 0;
+  RateScheduler compass(rate);
+  const int compass_event = compass.Add(options_.mag.rate);
+  for (int64_t k = 0; k < samples; ++k) {
+    const double t = -duration + static_cast<double>(k) / rate;
+    const msgs::ImuSample imu = autopilot_imu_.Measure(t, f_B, Eigen::Vector3d::Zero());
+    f_sum += imu.specific_force_B;
+    w_sum += imu.angular_rate_B;
+    if (compass.Due(compass_event, k)) {
+      const msgs::MagSample mag = mag_.Measure(t, truth_.q_W_B);
+      if (mag.valid) {
+        m_sum += mag.field_B;
+        ++m_count;
+      }
+    }
+  }
+  const double n = static_cast<double>(samples);
+  const Eigen::Vector3d m_mean =
+      m_count > 0 ? Eigen::Vector3d(m_sum / m_count) : Eigen::Vector3d::Zero();
+  flight_controller_.filter().Align(0.0, f_sum / n, w_sum / n, m_mean);
 }
 
 void Simulator::SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint) {
@@ -102,7 +158,8 @@ StepEvents Simulator::Step() {
   ApplyAirForces();
 
   const bool battery_empty = battery_.Status(t).state_of_charge <= 0.0;
-  const MixResult mix = flight_controller_.Update(dt, truth_.q_W_B, truth_.omega_B);
+  // the autopilot acts on its imu sample of the previous step: one step of sensor latency
+  const MixResult mix = flight_controller_.Update(t, dt);
   for (int i = 0; i < kRotorCount; ++i) d->ctrl[i] = battery_empty ? 0.0 : mix.thrusts[i];
 
   // accelerations at t (and the accelerometer), then integration to t + dt
@@ -111,15 +168,25 @@ StepEvents Simulator::Step() {
   battery_.Integrate(dt, truth_.rotor_thrust);
 
   StepEvents events;
-  if (scheduler_.Due(imu_event_, step_)) {
-    const mjtNum* a = d->sensordata + accelerometer_adr_;
-    const mjtNum* w = d->sensordata + gyro_adr_;
-    events.imu =
-        imu_.Measure(t, Eigen::Vector3d(a[0], a[1], a[2]), Eigen::Vector3d(w[0], w[1], w[2]));
-  }
+  const mjtNum* a = d->sensordata + accelerometer_adr_;
+  const mjtNum* w = d->sensordata + gyro_adr_;
+  const Eigen::Vector3d specific_force_B(a[0], a[1], a[2]), angular_rate_B(w[0], w[1], w[2]);
+  flight_controller_.OnImu(autopilot_imu_.Measure(t, specific_force_B, angular_rate_B));
+  if (scheduler_.Due(imu_event_, step_))
+    events.imu = imu_.Measure(t, specific_force_B, angular_rate_B);
   // W's origin is on the ground at the launch point, so the true altitude is z
   if (scheduler_.Due(baro_event_, step_)) events.baro = baro_.Measure(t, truth_.p_W.z());
   if (scheduler_.Due(gps_event_, step_)) events.gps = gps_.Measure(t, truth_.p_W);
+  if (scheduler_.Due(mag_event_, step_)) {
+    events.mag = mag_.Measure(t, truth_.q_W_B);
+    flight_controller_.OnMag(*events.mag);
+  }
+  if (flight_controller_.filter().aligned()) {
+    const double error = flight_controller_.filter().q_W_B().angularDistance(truth_.q_W_B);
+    attitude_error_.sum_squared += error * error;
+    attitude_error_.max = std::max(attitude_error_.max, error);
+    ++attitude_error_.samples;
+  }
   if (scheduler_.Due(battery_event_, step_)) events.battery = battery_.Status(t);
   if (scheduler_.Due(link_event_, step_)) events.link = link_.Status(t);
   events.camera_due = scheduler_.Due(camera_event_, step_);

@@ -13,6 +13,7 @@
 #include "autonomy/msgs/gps_fix.h"
 #include "autonomy/msgs/imu_sample.h"
 #include "autonomy/msgs/link_status.h"
+#include "autonomy/msgs/mag_sample.h"
 #include "sim/contact_monitor.h"
 #include "sim/mujoco_model.h"
 #include "sim/rate_scheduler.h"
@@ -37,6 +38,7 @@ struct StepEvents {
   std::optional<msgs::ImuSample> imu;
   std::optional<msgs::BaroSample> baro;
   std::optional<msgs::GpsFix> gps;
+  std::optional<msgs::MagSample> mag;
   std::optional<msgs::BatteryStatus> battery;
   std::optional<msgs::LinkStatus> link;
   bool camera_due = false;    // a stereo frame should be rendered at this state
@@ -52,6 +54,16 @@ enum class SimStatus {
 };
 const char* ToString(SimStatus status);
 
+// how far the autopilot's attitude filter was from the true attitude, over every physics step
+// since its pre-flight alignment (the simulator knows both; the autopilot only its own)
+struct AttitudeErrorStats {
+  double sum_squared = 0.0;  // rad^2
+  double max = 0.0;          // rad
+  int64_t samples = 0;
+  double RmsDeg() const;  // NaN without samples
+  double MaxDeg() const;
+};
+
 // the lockstep loop of one vehicle in one world. each Step() advances physics by one step:
 // collision and kinematics at time t, the flight controller and external forces, then
 // integration to t + dt; sensor messages due at t are returned. mujoco model and data are
@@ -63,8 +75,14 @@ class Simulator {
 
   StepEvents Step();
 
-  // the flight controller holds it from the next step on
+  // the flight controller holds it from the first step at or after setpoint.t on
   void SetSetpoint(const msgs::AttitudeThrustSetpoint& setpoint);
+  // the setpoint the flight controller holds now
+  const msgs::AttitudeThrustSetpoint& active_setpoint() const {
+    return flight_controller_.setpoint();
+  }
+  const FlightController& flight_controller() const { return flight_controller_; }
+  const AttitudeErrorStats& autopilot_attitude_error() const { return attitude_error_; }
 
   double time() const { return data_->time; }               // s
   double timestep() const { return model_->opt.timestep; }  // s
@@ -91,6 +109,9 @@ class Simulator {
  private:
   void ReadTruth();
   void ApplyAirForces();
+  // the autopilot's calibration at rest before t = 0, at the start pose: its imu and the compass
+  // sampled there for attitude_filter.preflight_time, their means align its filter
+  void AlignAutopilot();
 
   SimOptions options_;
   ModelPtr model_;
@@ -103,15 +124,17 @@ class Simulator {
 
   FlightController flight_controller_;
   ContactMonitor contacts_;
-  ImuModel imu_;
+  ImuModel imu_;            // the on-board computer's
+  ImuModel autopilot_imu_;  // the autopilot's own, sampled every physics step
   BaroModel baro_;
   GpsModel gps_;
+  MagModel mag_;
   BatteryModel battery_;
   LinkModel link_;
   WindModel wind_;
 
   RateScheduler scheduler_;
-  int imu_event_, baro_event_, gps_event_, battery_event_, link_event_, camera_event_,
+  int imu_event_, baro_event_, gps_event_, mag_event_, battery_event_, link_event_, camera_event_,
       setpoint_event_;
 
   int64_t step_ = 0;
@@ -120,6 +143,7 @@ class Simulator {
   bool contacts_dropped_ = false;
   int peak_contacts_ = 0;
   int peak_constraints_ = 0;
+  AttitudeErrorStats attitude_error_;
 };
 
 }  // namespace lander::sim

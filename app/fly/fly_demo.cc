@@ -111,6 +111,11 @@ FlyResult RunFly(const FlyOptions& options) {
       {"final", {{"p_W", ToJson(sim.truth().p_W)}, {"v_W", ToJson(sim.truth().v_W)}}},
       {"max_tilt_deg", max_tilt * 180.0 / M_PI},
       {"max_speed_mps", max_speed},
+      // the autopilot flies on its own imu and attitude filter: how far that was from the truth
+      {"autopilot",
+       {{"attitude_error_deg",
+         {{"rms", sim.autopilot_attitude_error().RmsDeg()},
+          {"max", sim.autopilot_attitude_error().MaxDeg()}}}}},
       {"crash_contact", contacts.ever_crash_contact},
       {"first_crash_part", contacts.first_crash_part},
       {"battery", {{"state_of_charge", battery.state_of_charge}, {"voltage_v", battery.voltage}}},

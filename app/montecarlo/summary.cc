@@ -65,12 +65,22 @@ std::string IntervalCell(const nlohmann::json& rate) {
 }  // namespace
 
 const std::vector<std::string>& SummaryMetrics() {
-  static const std::vector<std::string> metrics = {
-      "landing.slope_deg",         "landing.roughness_m",      "landing.protrusion_m",
-      "landing.tilt_deg",          "landing.impact_speed_mps", "landing.max_bounce_m",
-      "landing.touchdown_error_m", "mission.time_to_land_s",   "mission.energy_wh",
-      "detection.precision",       "detection.recall",         "estimation.rmse_m",
-      "physics.peak_contacts"};
+  static const std::vector<std::string> metrics = {"landing.slope_deg",
+                                                   "landing.roughness_m",
+                                                   "landing.protrusion_m",
+                                                   "landing.tilt_deg",
+                                                   "landing.impact_speed_mps",
+                                                   "landing.max_bounce_m",
+                                                   "landing.touchdown_error_m",
+                                                   "mission.time_to_land_s",
+                                                   "mission.energy_wh",
+                                                   "detection.precision",
+                                                   "detection.recall",
+                                                   "estimation.rmse_m",
+                                                   "estimation.initial_error_m",
+                                                   "estimation.initial_yaw_error_deg",
+                                                   "autopilot.attitude_error_deg.rms",
+                                                   "physics.peak_contacts"};
   return metrics;
 }
 

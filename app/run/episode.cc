@@ -87,7 +87,8 @@ Episode::Episode(const scenario::Scenario& scenario, worlds::World world)
       std::make_unique<LandingMonitor>(scenario_.success, scenario_.sim.vehicle, *ground_truth_);
   rig_ = std::make_unique<render::StereoRig>(sim_->model(), scenario_.sim.camera, scenario_.depth,
                                              scenario_.sim.seed);
-  onboard_ = std::make_unique<onboard::Onboard>(scenario_.onboard, scenario_.sim.start.p_W);
+  // the vehicle is told nothing of where it was put: it aligns from its own sensors
+  onboard_ = std::make_unique<onboard::Onboard>(scenario_.onboard);
   safety_grid_ = scoring::SafetyGridFromTruth(*ground_truth_);
   seen_ = std::make_unique<scoring::SeenMask>(safety_grid_,
                                               scoring::HeightGridFromTruth(*ground_truth_));
@@ -114,6 +115,20 @@ void Episode::StrikeDebugFault() const {
   for (;;) std::this_thread::sleep_for(std::chrono::hours(1));  // test-only: a child that hangs
 }
 
+void Episode::RecordAlignment() {
+  if (!std::isnan(stats_.aligned_at_s) || !onboard_->estimator().health().aligned) return;
+  const msgs::StateEstimate estimate = onboard_->estimator().Estimate();
+  const sim::VehicleTruth& truth = sim_->truth();
+  const auto yaw = [](const Eigen::Quaterniond& q) {
+    const Eigen::Vector3d x = q * Eigen::Vector3d::UnitX();
+    return std::atan2(x.y(), x.x());
+  };
+  stats_.aligned_at_s = estimate.t;
+  stats_.initial_error_m = (estimate.p_W - truth.p_W).norm();
+  stats_.initial_yaw_error_deg =
+      std::remainder(yaw(estimate.q_W_B) - yaw(truth.q_W_B), 2.0 * M_PI) * 180.0 / M_PI;
+}
+
 void Episode::Watch() {
   const onboard::Telemetry& telemetry = onboard_->telemetry();
   const sim::VehicleTruth& truth = sim_->truth();
@@ -129,7 +144,9 @@ void Episode::Watch() {
   } else if (ReturningToLaunch(telemetry)) {
     target = {TargetKind::kLaunch, scenario_.sim.start.p_W};
   }
-  const bool motors_off = telemetry.setpoint.mode == msgs::AttitudeThrustSetpoint::Mode::kMotorsOff;
+  // the setpoint the autopilot holds (the last one sent reaches it latency.mpc later)
+  const bool motors_off =
+      sim_->active_setpoint().mode == msgs::AttitudeThrustSetpoint::Mode::kMotorsOff;
   monitor_->Update(truth, sim_->contacts(), LandingBegun(telemetry), motors_off, target,
                    {sim_->status() == sim::SimStatus::kDiverged, sim_->contacts_dropped()});
 }
@@ -158,6 +175,7 @@ void Episode::Run(const std::function<void(const Progress&)>& progress, double p
       if (events.imu) onboard_->OnImu(*events.imu);
       if (events.baro) onboard_->OnBaro(*events.baro);
       if (events.gps) onboard_->OnGps(*events.gps);
+      if (events.mag) onboard_->OnMag(*events.mag);
       if (events.battery) onboard_->OnBattery(*events.battery);
       if (events.link) onboard_->OnLink(*events.link);
       if (command && !stats_.operator_command_sent && t >= command->t) {
@@ -165,6 +183,7 @@ void Episode::Run(const std::function<void(const Progress&)>& progress, double p
         stats_.operator_command_sent = true;
       }
     });
+    RecordAlignment();
     if (events.camera_due) {
       render::StereoRenderResult frame;
       Timed(timing_, "render", [&] { frame = rig_->Render(sim_->mutable_data(), t); });
@@ -173,9 +192,9 @@ void Episode::Run(const std::function<void(const Progress&)>& progress, double p
                                  " s: " + frame.status.message);
       }
       ++stats_.frames_rendered;
-      const int detector_calls = onboard_->telemetry().detector_calls;
+      const int detector_frames = onboard_->telemetry().detector_frames_taken;
       Timed(timing_, "onboard_stereo", [&] { onboard_->OnStereo(frame.frame); });
-      if (onboard_->telemetry().detector_calls != detector_calls) {
+      if (onboard_->telemetry().detector_frames_taken != detector_frames) {
         // what the camera's view covered at the detector's frame, by the true camera pose and
         // the depth range on ground truth: recall counts those cells
         Timed(timing_, "watch", [&] {

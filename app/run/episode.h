@@ -65,6 +65,10 @@ struct EpisodeStats {
   double energy_wh = 0.0;           // Wh drawn from the battery over the run
   double estimation_rmse_m = kNaN;  // m, rms |p_est - p_true| over the aligned, airborne cycles
   int estimation_samples = 0;
+  // how far the estimator started from the truth when its at-rest alignment finished
+  double initial_error_m = kNaN;        // m, |p_est - p_true|
+  double initial_yaw_error_deg = kNaN;  // deg, estimated heading minus the true one
+  double aligned_at_s = kNaN;           // s, when the alignment finished
   int frames_rendered = 0;
   bool operator_command_sent = false;
   std::string stop_reason;  // why the loop ended: settled, crashed, time_limit, mission_failed, ...
@@ -100,6 +104,8 @@ class Episode {
  private:
   void Watch();
   void StrikeDebugFault() const;
+  // the estimator's error at the moment its alignment finished (once)
+  void RecordAlignment();
 
   scenario::Scenario scenario_;
   worlds::World world_;

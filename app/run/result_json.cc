@@ -101,9 +101,27 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
                          {"regions_with_site", e.regions_with_site},
                          {"seen_cells", detection.seen_cells},
                          {"seen_safe_cells", detection.seen_safe_cells},
-                         {"detector_calls", telemetry.detector_calls}};
+                         {"detector_calls", telemetry.detector_calls},
+                         // frames the detector was due to take while still busy with an earlier
+                         // one (onboard.latency.detector); also under timing, but this copy is
+                         // part of what a seed must reproduce
+                         {"frames_dropped", telemetry.detector_frames_dropped}};
+  const estimation::StateEstimator& estimator = onboard.estimator();
+  const estimation::AlignmentReport& alignment = estimator.alignment();
   result["estimation"] = {{"rmse_m", Number(stats.estimation_rmse_m)},
-                          {"samples", stats.estimation_samples}};
+                          {"samples", stats.estimation_samples},
+                          {"initial_error_m", Number(stats.initial_error_m)},
+                          {"initial_yaw_error_deg", Number(stats.initial_yaw_error_deg)},
+                          {"aligned_at_s", Number(stats.aligned_at_s)},
+                          {"alignment_gps_fixes", alignment.gps_fixes},
+                          {"alignment_without_gps", alignment.gps_prior},
+                          {"heading_updates", estimator.filter().heading_counts().fused},
+                          {"vo_replays", estimator.health().vo_replays},
+                          {"vo_too_late", estimator.health().vo_too_late}};
+  const sim::AttitudeErrorStats& attitude = episode.simulator().autopilot_attitude_error();
+  result["autopilot"] = {{"attitude_error_deg",
+                          {{"rms", Number(attitude.RmsDeg())}, {"max", Number(attitude.MaxDeg())}}},
+                         {"samples", attitude.samples}};
   result["run"] = {{"stop_reason", stats.stop_reason},
                    {"sim_end_s", o.end_time},
                    {"frames", stats.frames_rendered},
@@ -130,6 +148,11 @@ Json ResultJson(const Episode& episode, const scoring::DetectionScore& detection
                       {"setup_s", timing.setup_s},
                       {"detector_ms_median", Number(onboard.detector_timing().MedianWallMs())},
                       {"detector_cpu_ms_median", Number(onboard.detector_timing().MedianCpuMs())},
+                      // modelled, in sim time (onboard.latency): deterministic, unlike the rest
+                      {"frames_dropped",
+                       {{"detector", telemetry.detector_frames_dropped},
+                        {"vo", telemetry.vo_frames_dropped},
+                        {"mapping", telemetry.map_frames_dropped}}},
                       {"stages_s", stages},
                       {"stages_cpu_s", stages_cpu}};
   return result;

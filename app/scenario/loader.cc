@@ -195,7 +195,13 @@ class Loader {
     if (!draft_.given.count("planning.touchdown_height")) {
       s.onboard.planning.touchdown_height = s.sim.vehicle.gear_height;
     }
-    s.onboard.estimation.initial_yaw = s.sim.start.yaw;
+    // the vehicle's own knowledge of itself: its landing gear (where the ground is below the
+    // aligned estimate) and its map of the earth's field. never the start pose: it finds that
+    // out with GPS, the barometer and the compass
+    s.onboard.estimation.alignment.gear_height = s.sim.vehicle.gear_height;
+    s.onboard.mission.touchdown_height = s.sim.vehicle.gear_height;
+    s.onboard.estimation.alignment.horizontal_field =
+        s.sim.mag.field_strength * std::cos(s.sim.mag.inclination_deg * std::numbers::pi / 180.0);
     // the right view costs a second render per frame: only when something reads it
     s.depth.right_view = s.onboard.estimation.use_vo && s.onboard.estimation.vo.point_source ==
                                                             estimation::VoPointSource::kRowSearch;

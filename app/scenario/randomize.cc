@@ -47,9 +47,11 @@ void ApplyRandomize(Scenario& s, uint64_t seed) {
   if (r.start_yaw_deg > 0.0) {
     RandomStream stream(seed, "randomize.start_yaw_deg");
     const double dyaw = Symmetric(stream, r.start_yaw_deg) * kDegToRad;
-    s.sim.start.yaw += dyaw;
-    // the operator tells the vehicle its heading at launch (there is no compass on board)
-    s.onboard.estimation.initial_yaw += dyaw;
+    s.sim.start.yaw += dyaw;  // the vehicle finds it out with its compass
+  }
+  if (r.mag_heading_error_deg > 0.0) {
+    RandomStream stream(seed, "randomize.mag_heading_error_deg");
+    s.sim.mag.heading_error_deg += Symmetric(stream, r.mag_heading_error_deg);
   }
   if (r.wind_speed.enabled || r.wind_direction_deg.enabled) {
     Eigen::Vector3d& wind = s.sim.wind.steady_W;

@@ -93,6 +93,9 @@ std::string Randomize::Validate() const {
   if (!IsNonNegative(trigger_time)) {
     return FieldError("trigger_time", trigger_time, "must be >= 0");
   }
+  if (!IsNonNegative(mag_heading_error_deg) || mag_heading_error_deg > 180.0) {
+    return FieldError("mag_heading_error_deg", mag_heading_error_deg, "must be in [0, 180] deg");
+  }
   return "";
 }
 

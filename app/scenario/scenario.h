@@ -103,8 +103,8 @@ struct UniformRange {
 // changes the draws of another
 struct Randomize {
   bool world_seed = false;  // world.spec.seed := a draw (procedural worlds only)
-  bool sensor_noise =
-      true;  // sim.seed := the episode seed (imu, gps, baro, wind gusts, depth noise)
+  // sim.seed := the episode seed (imus, gps, baro, compass, wind gusts, image and depth noise)
+  bool sensor_noise = true;
   double start_position = 0.0;      // m, start x and y each shifted uniformly in [-v, v]
   double start_yaw_deg = 0.0;       // deg, start yaw shifted uniformly in [-v, v]
   UniformRange wind_speed;          // m/s, horizontal mean wind speed
@@ -112,6 +112,8 @@ struct Randomize {
   UniformRange initial_charge;      // 0..1, battery state of charge at start
   double fault_time = 0.0;          // s, every gps dropout / link loss window shifted in [-v, v]
   double trigger_time = 0.0;        // s, the planned trigger time shifted in [-v, v]
+  // deg, the compass's constant heading error: uniform in [-v, v], added to the file's
+  double mag_heading_error_deg = 0.0;
 
   std::string Validate() const;
 };

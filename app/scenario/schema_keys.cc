@@ -203,9 +203,10 @@ void DeclareWorld(Schema& s) {
 void DeclareVehicle(Schema& s) {
   s.AddSection("vehicle", "the airframe (sim::VehicleOptions) and where it starts");
   Add(s, "vehicle.start.position", F(scenario.sim.start.p_W), "m", "finite",
-      "W position the feet rest at, at t = 0 (launch is the origin)");
+      "W position the feet rest at, at t = 0 (launch is the origin); the vehicle is not told it "
+      "(GPS says)");
   Add(s, "vehicle.start.yaw", F(scenario.sim.start.yaw), "rad", "finite",
-      "heading of x_B from east, CCW; the on-board estimator is told it");
+      "heading of x_B from east, CCW; the vehicle is not told it (its compass says)");
   Add(s, "vehicle.mass", F(scenario.sim.vehicle.mass), "kg", "> 0",
       "with battery; the on-board controller and energy model use it unless control.mass / "
       "mission.energy.mass are given");
@@ -253,6 +254,23 @@ void DeclareVehicle(Schema& s) {
       F(scenario.sim.flight_controller.rate_integral_limit), "rad/s^2", ">= 0", "anti-windup");
   Add(s, "flight_controller.max_rate", F(scenario.sim.flight_controller.max_rate), "rad/s", "> 0",
       "bound on the rate demand");
+  const std::string a = "flight_controller.attitude_filter.";
+  Add(s, a + "accel_gain", F(scenario.sim.flight_controller.attitude_filter.accel_gain), "1/s",
+      ">= 0",
+      "the autopilot's Mahony filter (on its own imu, sensors.imu's noise): pull towards the "
+      "accelerometer's up");
+  Add(s, a + "accel_bias_gain", F(scenario.sim.flight_controller.attitude_filter.accel_bias_gain),
+      "1/s^2", ">= 0", "gyro-bias learning from the accelerometer");
+  Add(s, a + "mag_gain", F(scenario.sim.flight_controller.attitude_filter.mag_gain), "1/s", ">= 0",
+      "pull of the heading towards the compass");
+  Add(s, a + "mag_bias_gain", F(scenario.sim.flight_controller.attitude_filter.mag_bias_gain),
+      "1/s^2", ">= 0", "z-gyro-bias learning from the compass");
+  Add(s, a + "accel_gate", F(scenario.sim.flight_controller.attitude_filter.accel_gate), "", "> 0",
+      "the accelerometer counts less the farther its norm is from g, nothing beyond this share of "
+      "g");
+  Add(s, a + "preflight_time", F(scenario.sim.flight_controller.attitude_filter.preflight_time),
+      "s", "> 0",
+      "calibration at rest before t = 0: levelling, gyro bias and heading from the sensors' means");
 
   s.AddSection("camera", "the downward stereo rig (sim::StereoCameraOptions)");
   Add(s, "camera.baseline", F(scenario.sim.camera.baseline), "m", "> 0", "between optical centres");
@@ -265,6 +283,23 @@ void DeclareVehicle(Schema& s) {
   Add(s, "camera.rate", F(scenario.sim.camera.rate), "Hz", "> 0", "stereo frames per second");
   Add(s, "camera.znear", F(scenario.sim.camera.znear), "m", "> 0", "depth buffer near clip");
   Add(s, "camera.zfar", F(scenario.sim.camera.zfar), "m", "> znear", "depth buffer far clip");
+
+  s.AddSection("camera.noise",
+               "the image sensors' photometric noise (render::ImageNoiseOptions), on every colour "
+               "view before stereo matching and VO; the defaults are a ZED's order (about 2 DN at "
+               "mid-grey)");
+  const std::string n = "camera.noise.";
+  Add(s, n + "enabled", F(scenario.depth.image_noise.enabled), "", "", "false: noise-free views");
+  Add(s, n + "conversion_gain", F(scenario.depth.image_noise.conversion_gain), "DN/e-", ">= 0",
+      "shot noise: DN per photo-electron at unit gain (variance = gain * conversion_gain * DN)");
+  Add(s, n + "read_noise", F(scenario.depth.image_noise.read_noise), "DN", ">= 0",
+      "1-sigma at unit gain (readout, dark current, quantisation)");
+  Add(s, n + "auto_exposure", F(scenario.depth.image_noise.auto_exposure), "", "",
+      "one analogue gain per frame for both views, bringing the left view's mean to target_mean "
+      "(the noise grows with it)");
+  Add(s, n + "target_mean", F(scenario.depth.image_noise.target_mean), "DN", "(0, 255]", "");
+  Add(s, n + "min_gain", F(scenario.depth.image_noise.min_gain), "", "> 0", "");
+  Add(s, n + "max_gain", F(scenario.depth.image_noise.max_gain), "", ">= min_gain", "");
 }
 
 void DeclareSensors(Schema& s) {
@@ -292,6 +327,18 @@ void DeclareSensors(Schema& s) {
       "1-sigma white noise of east and north");
   Add(s, "sensors.gps.sigma_vertical", F(scenario.sim.gps.sigma_vertical), "m", ">= 0",
       "1-sigma white noise of up");
+  Add(s, "sensors.mag.rate", F(scenario.sim.mag.rate), "Hz", "> 0",
+      "compass reading rate (the autopilot and the on-board computer read the one compass)");
+  Add(s, "sensors.mag.noise_sigma", F(scenario.sim.mag.noise_sigma), "uT", ">= 0",
+      "1-sigma white noise per axis and reading");
+  Add(s, "sensors.mag.heading_error_deg", F(scenario.sim.mag.heading_error_deg), "deg",
+      "[-180, 180]",
+      "constant heading error (declination, hard iron): headings from the compass are this much "
+      "counter-clockwise of the truth");
+  Add(s, "sensors.mag.field_strength", F(scenario.sim.mag.field_strength), "uT", "> 0",
+      "the earth's field (the vehicle's field model knows it)");
+  Add(s, "sensors.mag.inclination_deg", F(scenario.sim.mag.inclination_deg), "deg", "(-85, 85)",
+      "dip of the field below the horizon");
   Add(s, "sensors.battery.rate", F(scenario.sim.battery.rate), "Hz", "> 0", "fuel gauge rate");
   Add(s, "sensors.battery.capacity", F(scenario.sim.battery.capacity), "Wh", "> 0",
       "usable energy of a full pack");
@@ -311,6 +358,8 @@ void DeclareSensors(Schema& s) {
       "windows with no GPS fix");
   Add(s, "faults.comms_losses", F(scenario.sim.link.losses), "s", "end > start",
       "windows with the link to the operator down");
+  Add(s, "faults.mag_dropouts", F(scenario.sim.mag.dropouts), "s", "end > start",
+      "windows with no compass reading");
 
   s.AddSection("wind", "mean wind plus gusts. `--set wind.speed=4` sweeps it");
   Add(s, "wind.speed", F(wind_speed), "m/s", ">= 0", "horizontal mean wind speed");
@@ -468,8 +517,20 @@ void DeclareOnboard(Schema& s) {
   s.AddSection("estimation", "the on-board state estimator");
   Add(s, "estimation.use_vo", F(scenario.onboard.estimation.use_vo), "", "",
       "fuse stereo visual odometry");
-  Add(s, "estimation.alignment_time", F(scenario.onboard.estimation.alignment_time), "s", "> 0",
-      "at rest on the ground averaging the accelerometer");
+  Add(s, "estimation.use_mag", F(scenario.onboard.estimation.use_mag), "", "",
+      "fuse the compass heading in flight (the alignment always uses it)");
+  Add(s, "estimation.alignment_time", F(scenario.onboard.estimation.alignment.time), "s", "> 0",
+      "at rest on the ground averaging the accelerometer, compass, GPS and barometer");
+  Add(s, "estimation.alignment_min_gps_fixes",
+      F(scenario.onboard.estimation.alignment.min_gps_fixes), "", ">= 1",
+      "valid fixes averaged for the start position");
+  Add(s, "estimation.alignment_gps_timeout", F(scenario.onboard.estimation.alignment.gps_timeout),
+      "s", ">= 0",
+      "after alignment_time without those fixes: start at the launch point W's origin, GPS-less");
+  Add(s, "estimation.mag_heading_sigma", F(scenario.onboard.estimation.eskf.mag_heading_sigma),
+      "rad", "> 0", "1-sigma of one compass heading beyond its white noise");
+  Add(s, "estimation.replay_window", F(scenario.onboard.estimation.replay_window), "s", ">= 0",
+      "sensor history kept to fuse a late VO result at its own time (>= onboard.latency.vo)");
   Add(s, "estimation.vo_covariance_scale", F(scenario.onboard.estimation.vo_covariance_scale), "",
       "> 0", "");
   AddEnum<estimation::VoPointSource>(
@@ -479,6 +540,22 @@ void DeclareOnboard(Schema& s) {
       "where a VO keyframe's 3D points come from: depth: the depth image at each keypoint (the "
       "camera's depth, by depth.mode); row_search: a patch search along the row of the right "
       "image, which then is rendered too (a second render per frame)");
+
+  s.AddSection("onboard.latency",
+               "compute time in simulated time: each process's output reaches the vehicle this "
+               "long after its input's timestamp, the vehicle flying on the previous output "
+               "meanwhile; an input that comes while the process is busy is dropped and counted. "
+               "0 restores instant computation. defaults: the paper's TX2 (detector: its Table I)");
+  const std::string l = "onboard.latency.";
+  Add(s, l + "detector", F(scenario.onboard.latency.detector), "s", ">= 0",
+      "per detector frame (paper Table I: 167.5 ms)");
+  Add(s, l + "vo", F(scenario.onboard.latency.vo), "s", ">= 0",
+      "per stereo frame of visual odometry; fused at the frame's time");
+  Add(s, l + "mapping", F(scenario.onboard.latency.mapping), "s", ">= 0", "per OctoMap insertion");
+  Add(s, l + "planner", F(scenario.onboard.latency.planner), "s", ">= 0",
+      "per landing plan (RRT* + minimum snap): the vehicle holds its hover meanwhile");
+  Add(s, l + "mpc", F(scenario.onboard.latency.mpc), "s", ">= 0",
+      "per setpoint, from the estimate to the autopilot");
 
   s.AddSection("mapping", "the on-board OctoMap");
   Add(s, "mapping.rate", F(scenario.onboard.rates.mapping_rate), "Hz", ">= 0 (0: every frame)",
@@ -609,7 +686,8 @@ void DeclareScoring(Schema& s) {
   Add(s, "randomize.world_seed", F(scenario.randomize.world_seed), "", "",
       "draw world.seed (procedural worlds)");
   Add(s, "randomize.sensor_noise", F(scenario.randomize.sensor_noise), "", "",
-      "the sensor noise (imu, gps, baro, gusts, depth noise) follows the episode seed");
+      "the sensor noise (imus, gps, baro, compass, gusts, image and depth noise) follows the "
+      "episode seed");
   Add(s, "randomize.start_position", F(scenario.randomize.start_position), "m", ">= 0",
       "start x and y each shifted uniformly in [-v, v]");
   Add(s, "randomize.start_yaw_deg", F(scenario.randomize.start_yaw_deg), "deg", "0..180",
@@ -624,6 +702,10 @@ void DeclareScoring(Schema& s) {
       "each gps dropout / link loss window shifted uniformly in [-v, v] (kept >= 0)");
   Add(s, "randomize.trigger_time", F(scenario.randomize.trigger_time), "s", ">= 0",
       "the planned trigger time shifted uniformly in [-v, v] (kept >= 0)");
+  Add(s, "randomize.mag_heading_error_deg", F(scenario.randomize.mag_heading_error_deg), "deg",
+      "0..180",
+      "the compass's constant heading error: uniform in [-v, v] added to "
+      "sensors.mag.heading_error_deg");
 
   s.AddSection("debug",
                "TEST ONLY: makes `lander run` crash or hang on purpose, for the Monte Carlo "

@@ -70,6 +70,12 @@ void Eskf::InitializeAtRest(double t, const Eigen::Vector3d& p_W,
   Initialize(t, p_W, Eigen::Vector3d::Zero(), q_W_B);
 }
 
+void Eskf::SetPositionSigma(const Eigen::Vector3d& sigma_W) {
+  P_.block<3, kN>(kP, 0).setZero();
+  P_.block<kN, 3>(0, kP).setZero();
+  P_.block<3, 3>(kP, kP) = sigma_W.cwiseAbs2().asDiagonal();
+}
+
 void Eskf::Propagate(const msgs::ImuSample& imu) {
   if (!initialized_) return;
   const double dt = imu.t - t_;
@@ -177,6 +183,31 @@ UpdateStatus Eskf::UpdateBaro(const msgs::BaroSample& baro) {
   residual << baro.altitude - (p_W_.z() + b_baro_);
   R << options_.baro_noise_sigma * options_.baro_noise_sigma;
   return Correct<1>(residual, H, R, baro_);
+}
+
+UpdateStatus Eskf::UpdateHeading(const msgs::MagSample& mag, double horizontal_field) {
+  if (!initialized_) return UpdateStatus::kNotReady;
+  if (!mag.valid) return UpdateStatus::kInvalid;
+  // the field in the heading-free level frame: the reading turned by the estimated tilt alone
+  // (R = Rz(yaw) T, T = Ry(pitch) Rx(roll)), so the measured heading does not depend on the
+  // estimated one
+  const Eigen::Matrix3d R = q_W_B_.toRotationMatrix();
+  const Eigen::Vector3d x_W = R.col(0);
+  const double yaw = std::atan2(x_W.y(), x_W.x());
+  const Eigen::Vector3d m_L =
+      Eigen::AngleAxisd(-yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R * mag.field_B;
+  const double horizontal = m_L.head<2>().norm();
+  if (horizontal < 1e-6) return UpdateStatus::kInvalid;
+  // at heading psi north lies at (sin psi, cos psi) in that frame: psi = atan2(m_x, m_y)
+  const double measured = std::atan2(m_L.x(), m_L.y());
+  Eigen::Matrix<double, 1, 1> residual, R_heading;
+  residual << std::remainder(measured - yaw, 2.0 * M_PI);
+  // a local attitude error dtheta turns the world by R dtheta: the heading by its z part
+  Eigen::Matrix<double, 1, kN> H = Eigen::Matrix<double, 1, kN>::Zero();
+  H.block<1, 3>(0, kTheta) = R.row(2);
+  const double sensor = mag.sigma / std::max(horizontal_field, 1e-6);
+  R_heading << sensor * sensor + options_.mag_heading_sigma * options_.mag_heading_sigma;
+  return Correct<1>(residual, H, R_heading, heading_);
 }
 
 void Eskf::CloneKeyframePose() {

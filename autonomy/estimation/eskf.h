@@ -8,6 +8,7 @@
 #include "autonomy/msgs/baro_sample.h"
 #include "autonomy/msgs/gps_fix.h"
 #include "autonomy/msgs/imu_sample.h"
+#include "autonomy/msgs/mag_sample.h"
 #include "autonomy/msgs/state_estimate.h"
 
 namespace lander::estimation {
@@ -50,6 +51,9 @@ class Eskf {
   // vehicle (it reads +g along the world's up), heading from yaw (rad)
   void InitializeAtRest(double t, const Eigen::Vector3d& p_W,
                         const Eigen::Vector3d& mean_specific_force_B, double yaw);
+  // replaces the position's initial uncertainty (m, 1-sigma per axis of W), e.g. by how well
+  // an average of GPS fixes knows it; right after an Initialize
+  void SetPositionSigma(const Eigen::Vector3d& sigma_W);
   bool initialized() const { return initialized_; }
 
   // integrates the IMU from the last sample's time to this one
@@ -57,6 +61,10 @@ class Eskf {
 
   UpdateStatus UpdateGps(const msgs::GpsFix& fix);
   UpdateStatus UpdateBaro(const msgs::BaroSample& baro);
+  // the heading from a compass reading: the field, seen through the estimated tilt, points its
+  // horizontal part at magnetic north (+y_W). reference: the field model's horizontal strength
+  // (uT), which with the reading's sigma gives the heading noise, plus mag_heading_sigma
+  UpdateStatus UpdateHeading(const msgs::MagSample& mag, double horizontal_field);
   // copies the present pose into the keyframe clone, with all its correlations
   void CloneKeyframePose();
   bool has_keyframe() const { return has_clone_; }
@@ -76,6 +84,7 @@ class Eskf {
   const Matrix& covariance() const { return P_; }
   const UpdateCounts& gps_counts() const { return gps_; }
   const UpdateCounts& baro_counts() const { return baro_; }
+  const UpdateCounts& heading_counts() const { return heading_; }
   const UpdateCounts& pose_counts() const { return pose_; }
   const UpdateCounts& velocity_counts() const { return velocity_; }
 
@@ -103,7 +112,7 @@ class Eskf {
   Eigen::Vector3d omega_B_ = Eigen::Vector3d::Zero();  // last bias-corrected rate
   Matrix P_ = Matrix::Zero();
 
-  UpdateCounts gps_, baro_, pose_, velocity_;
+  UpdateCounts gps_, baro_, heading_, pose_, velocity_;
 };
 
 }  // namespace lander::estimation

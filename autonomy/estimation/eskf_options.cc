@@ -9,6 +9,7 @@ std::string EskfOptions::Validate() const {
       {"accel_noise_density", accel_noise_density},
       {"gyro_noise_density", gyro_noise_density},
       {"baro_noise_sigma", baro_noise_sigma},
+      {"mag_heading_sigma", mag_heading_sigma},
       {"initial_position_sigma", initial_position_sigma},
       {"initial_velocity_sigma", initial_velocity_sigma},
       {"initial_tilt_sigma", initial_tilt_sigma},

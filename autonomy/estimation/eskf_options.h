@@ -13,12 +13,16 @@ struct EskfOptions {
   double gyro_bias_random_walk = 2.0e-5;   // rad/s^2/sqrt(Hz)
   double baro_noise_sigma = 0.10;          // m, white noise of one barometer reading
   double baro_drift_random_walk = 0.005;   // m/sqrt(s), the barometer's slow drift (a state)
+  // rad, 1-sigma of one compass heading beyond the sensor's own noise: the compass's error is
+  // not white (a declination or hard-iron offset of a few degrees, motor currents), so a reading
+  // is trusted no more than this and GPS-aided motion can still pull the heading
+  double mag_heading_sigma = 0.1;
 
   // 1-sigma of the initial state
-  double initial_position_sigma = 1.0;     // m
+  double initial_position_sigma = 1.0;     // m (the at-rest alignment sets it from its GPS mean)
   double initial_velocity_sigma = 0.1;     // m/s
   double initial_tilt_sigma = 0.02;        // rad, roll and pitch (levelled by the accelerometer)
-  double initial_yaw_sigma = 0.05;         // rad, heading (known at launch: there is no compass)
+  double initial_yaw_sigma = 0.07;         // rad, heading from the compass at rest (a few deg)
   double initial_accel_bias_sigma = 0.02;  // m/s^2, turn-on bias spread
   double initial_gyro_bias_sigma = 1e-3;   // rad/s, turn-on bias spread
   double initial_baro_bias_sigma = 0.05;   // m, the barometer is zeroed at launch

@@ -44,22 +44,11 @@ MissionCommand Command(MissionCommand::Kind kind) {
 
 }  // namespace
 
-Mission::Mission(const MissionOptions& options, const Eigen::Vector3d& launch_W,
-                 MissionServices services)
-    : options_(ValidOrThrow(options, "MissionOptions")),
-      launch_W_(launch_W),
-      services_(std::move(services)) {
+Mission::Mission(const MissionOptions& options, MissionServices services)
+    : options_(ValidOrThrow(options, "MissionOptions")), services_(std::move(services)) {
   if (!services_.plan) throw std::invalid_argument("Mission: no plan service");
-  if (!launch_W.allFinite()) throw std::invalid_argument("Mission: non-finite launch point");
-  // straight up to the survey altitude (clear of what stands around the launch point), across
-  // to the first corner at the transit speed, then the lanes at the survey speed
-  const double z = launch_W_.z() + options_.survey_altitude;
-  const std::vector<Eigen::Vector3d> corners =
-      LawnMowerCorners(options_.survey_min_W, options_.survey_max_W, z, options_.lane_spacing);
-  survey_legs_.push_back({Eigen::Vector3d(launch_W_.x(), launch_W_.y(), z), options_.climb_speed});
-  survey_legs_.push_back({corners.front(), options_.transit_speed});
-  for (size_t i = 1; i < corners.size(); ++i) {
-    survey_legs_.push_back({corners[i], options_.survey_speed});
+  if (!std::isfinite(services_.plan_latency) || services_.plan_latency < 0.0) {
+    throw std::invalid_argument("Mission: plan_latency must be finite and >= 0");
   }
 }
 
@@ -81,6 +70,8 @@ void Mission::OnLink(const msgs::LinkStatus& link) {
 
 void Mission::Transition(double t, MissionState to, const std::string& reason, int site_id) {
   decisions_.push_back({t, state_, to, reason, trigger_, site_id});
+  // a plan asked for in a state that is left now is of no use any more
+  if (to != state_) pending_.reset();
   state_ = to;
 }
 
@@ -182,10 +173,28 @@ MissionCommand Mission::StepAligning(const MissionInput& in) {
     }
     return Command(MissionCommand::Kind::kKeep);
   }
+  // the launch point is where the vehicle believes it rests: the ground under its aligned
+  // estimate (its origin stands the landing gear above it), GPS error and all
+  const Eigen::Vector3d rest = in.estimate.p_W;
+  if (!rest.allFinite()) {
+    Transition(in.t, MissionState::kFailed, "the aligned estimate is not finite");
+    return Command(MissionCommand::Kind::kKeep);
+  }
+  const Eigen::Vector3d launch = rest - options_.touchdown_height * Eigen::Vector3d::UnitZ();
+  launch_W_ = launch;
+  // straight up to the survey altitude (clear of what stands around the launch point), across
+  // to the first corner at the transit speed, then the lanes at the survey speed
+  const double z = launch.z() + options_.survey_altitude;
+  const std::vector<Eigen::Vector3d> corners =
+      LawnMowerCorners(options_.survey_min_W, options_.survey_max_W, z, options_.lane_spacing);
+  survey_legs_.clear();
+  survey_legs_.push_back({Eigen::Vector3d(launch.x(), launch.y(), z), options_.climb_speed});
+  survey_legs_.push_back({corners.front(), options_.transit_speed});
+  for (size_t i = 1; i < corners.size(); ++i) {
+    survey_legs_.push_back({corners[i], options_.survey_speed});
+  }
   // straight up from the launch point
-  const Eigen::Vector3d top = launch_W_ + Eigen::Vector3d(0, 0, options_.takeoff_altitude);
-  // from where the body rests (its origin stands the landing gear above the launch point)
-  const Eigen::Vector3d rest = in.estimate.p_W.allFinite() ? in.estimate.p_W : launch_W_;
+  const Eigen::Vector3d top = launch + Eigen::Vector3d(0, 0, options_.takeoff_altitude);
   takeoff_ = LegPath(rest, in.t, {{top, options_.climb_speed}}, options_.max_acceleration,
                      Yaw(in.estimate.q_W_B));
   Transition(in.t, MissionState::kTakeoff,
@@ -355,7 +364,19 @@ MissionCommand Mission::EnterSelect(const MissionInput& in, const std::string& w
   return command;
 }
 
+msgs::StateEstimate Mission::PlanStart(const MissionInput& in) const {
+  msgs::StateEstimate start = in.estimate;
+  if (services_.plan_latency > 0.0) start.v_W.setZero();
+  return start;
+}
+
 MissionCommand Mission::StepSelect(const MissionInput& in) {
+  if (pending_) {
+    if (in.t < pending_->ready_t) return Command(MissionCommand::Kind::kKeep);  // holding
+    PendingPlan pending = std::move(*pending_);
+    pending_.reset();
+    return TakeSitePlan(in, std::move(pending));
+  }
   if (attempts_ >= options_.max_site_attempts) {
     return StartReturnToLaunch(
         in, "gave up on sites after " + std::to_string(attempts_) + " failed plans");
@@ -368,23 +389,42 @@ MissionCommand Mission::StepSelect(const MissionInput& in) {
     }
     return StartReturnToLaunch(in, "no untried site left and the survey is over");
   }
-  // one plan per cycle: a failure leaves the vehicle holding and the next site for the next cycle
-  const RankedSite& best = ranked.front();
+  // one plan at a time: a failure leaves the vehicle holding and the next site for the next cycle
+  PendingPlan pending;
+  pending.request_t = in.t;
+  pending.ready_t = in.t + services_.plan_latency;
+  pending.site = ranked.front();
+  pending.site.why = " (best of " + std::to_string(ranked.size()) + " by the " +
+                     ToString(trigger_) + " rule: " + ranked.front().why + ")";
   ++attempts_;
-  tried_.insert(best.site.id);
-  planning::LandingPlan plan = services_.plan(in.estimate, best.site.p_W);
+  tried_.insert(pending.site.site.id);
+  pending.plan = services_.plan(PlanStart(in), pending.site.site.p_W);
+  if (services_.plan_latency <= 0.0) return TakeSitePlan(in, std::move(pending));
+  Note(in.t,
+       "planning to site " + std::to_string(pending.site.site.id) + pending.site.why +
+           Format(": holding %.2f s for the plan", services_.plan_latency),
+       pending.site.site.id);
+  pending_ = std::move(pending);
+  return Command(MissionCommand::Kind::kKeep);
+}
+
+MissionCommand Mission::TakeSitePlan(const MissionInput& in, PendingPlan pending) {
+  const RankedSite& best = pending.site;
+  planning::LandingPlan& plan = pending.plan;
   const std::string site = "site " + std::to_string(best.site.id);
-  const std::string rank = " (best of " + std::to_string(ranked.size()) + " by the " +
-                           ToString(trigger_) + " rule: " + best.why + ")";
   if (plan.status != planning::LandingPlanStatus::kSuccess) {
     failed_W_.push_back(best.site.p_W);
     Note(in.t,
-         "plan to " + site + rank + " failed: " + planning::ToString(plan.status) + " " +
+         "plan to " + site + best.why + " failed: " + planning::ToString(plan.status) + " " +
              plan.message +
              Format("; trying the next site more than %.1f m away", options_.failed_site_radius),
          best.site.id);
     return Command(MissionCommand::Kind::kKeep);
   }
+  // flown from its beginning now (a no-op without latency)
+  const double delay = in.t - pending.request_t;
+  plan.trajectory.Restart(plan.trajectory.start_time() + delay);
+  plan.descent_start_time += delay;
   chosen_site_id_ = best.site.id;
   target_W_ = best.site.p_W;
   descent_start_ = plan.descent_start_time;
@@ -392,7 +432,7 @@ MissionCommand Mission::StepSelect(const MissionInput& in) {
   command.reference = Sampler(plan.trajectory);
   command.site_W = best.site.p_W;
   Transition(in.t, MissionState::kApproach,
-             "chose " + site + " at " + Point(best.site.p_W) + rank +
+             "chose " + site + " at " + Point(best.site.p_W) + best.why +
                  Format("; planned %.1f s, %.1f m", plan.summary.trajectory_duration,
                         plan.summary.trajectory_length),
              best.site.id);
@@ -403,27 +443,54 @@ MissionCommand Mission::StepSelect(const MissionInput& in) {
 MissionCommand Mission::StartReturnToLaunch(const MissionInput& in, const std::string& why) {
   chosen_site_id_.reset();
   target_W_ = launch_W_;
+  PendingPlan pending;
+  pending.request_t = in.t;
+  pending.ready_t = in.t + services_.plan_latency;
+  pending.to_launch = true;
+  pending.why = why;
+  pending.plan = services_.plan(PlanStart(in), *launch_W_);
+  if (services_.plan_latency <= 0.0) return TakeLaunchPlan(in, std::move(pending));
+  Transition(
+      in.t, MissionState::kReturnToLaunch,
+      why + Format(": return to launch; holding %.2f s for the plan", services_.plan_latency));
+  pending_ = std::move(pending);
+  return Command(MissionCommand::Kind::kHoldCurrent);
+}
+
+MissionCommand Mission::TakeLaunchPlan(const MissionInput& in, PendingPlan pending) {
+  // without latency the state changes here; with it, it did when the plan was asked for
+  const bool late = pending.ready_t > pending.request_t;
+  const auto report = [&](const std::string& what) {
+    if (late) {
+      Note(in.t, "return to launch: " + what);
+    } else {
+      Transition(in.t, MissionState::kReturnToLaunch,
+                 pending.why + ": return to launch" + (what[0] == '(' ? " " : "; ") + what);
+    }
+  };
+  const Eigen::Vector3d launch = *launch_W_;
   MissionCommand command = Command(MissionCommand::Kind::kLand);
-  command.site_W = launch_W_;
-  planning::LandingPlan plan = services_.plan(in.estimate, launch_W_);
+  command.site_W = launch;
+  planning::LandingPlan& plan = pending.plan;
   if (plan.status == planning::LandingPlanStatus::kSuccess) {
+    const double delay = in.t - pending.request_t;
+    plan.trajectory.Restart(plan.trajectory.start_time() + delay);
+    plan.descent_start_time += delay;
     descent_start_ = plan.descent_start_time;
     command.reference = Sampler(plan.trajectory);
-    Transition(in.t, MissionState::kReturnToLaunch,
-               why + ": return to launch" +
-                   Format(" (planned %.1f s, %.1f m)", plan.summary.trajectory_duration,
-                          plan.summary.trajectory_length));
+    report(Format("(planned %.1f s, %.1f m)", plan.summary.trajectory_duration,
+                  plan.summary.trajectory_length));
     plan_ = std::move(plan);
     return command;
   }
   // the planner found no way: straight back over the surveyed ground at a safe height
-  const double z = std::max(in.estimate.p_W.z(), launch_W_.z() + options_.takeoff_altitude);
+  const double z = std::max(in.estimate.p_W.z(), launch.z() + options_.takeoff_altitude);
   const Eigen::Vector3d p = in.estimate.p_W;
-  const Eigen::Vector3d above(launch_W_.x(), launch_W_.y(), z);
+  const Eigen::Vector3d above(launch.x(), launch.y(), z);
   std::vector<Leg> legs = {
       {Eigen::Vector3d(p.x(), p.y(), z), options_.climb_speed},
       {above, options_.transit_speed},
-      {launch_W_ + Eigen::Vector3d(0, 0, options_.touchdown_height), options_.descent_speed}};
+      {launch + Eigen::Vector3d(0, 0, options_.touchdown_height), options_.descent_speed}};
   fallback_ = LegPath(p, in.t, legs, options_.max_acceleration, Yaw(in.estimate.q_W_B));
   // the descent leg is the last one flown
   descent_start_ = fallback_.end_time();
@@ -434,13 +501,18 @@ MissionCommand Mission::StartReturnToLaunch(const MissionInput& in, const std::s
     }
   }
   command.reference = Sampler(fallback_);
-  Transition(in.t, MissionState::kReturnToLaunch,
-             why + ": return to launch; planner failed (" + planning::ToString(plan.status) + " " +
-                 plan.message + "), flying the straight-line fallback");
+  report("planner failed (" + std::string(planning::ToString(plan.status)) + " " + plan.message +
+         "), flying the straight-line fallback");
   return command;
 }
 
 MissionCommand Mission::StepFlight(const MissionInput& in) {
+  if (pending_) {  // the return to launch, waiting for its plan
+    if (in.t < pending_->ready_t) return Command(MissionCommand::Kind::kKeep);
+    PendingPlan pending = std::move(*pending_);
+    pending_.reset();
+    return TakeLaunchPlan(in, std::move(pending));
+  }
   if (state_ != MissionState::kLanding && in.t >= descent_start_) {
     Transition(in.t, MissionState::kLanding,
                chosen_site_id_

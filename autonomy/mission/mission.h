@@ -53,6 +53,10 @@ struct MissionServices {
   std::function<planning::LandingPlan(const msgs::StateEstimate& state,
                                       const Eigen::Vector3d& site_W)>
       plan;
+  // s, a plan arrives this long after it was asked for (RRT* and the minimum-snap solve on the
+  // vehicle's computer). the vehicle holds its hover meanwhile, so the plan starts there, at
+  // rest, and is flown from its beginning when it arrives. 0: at once
+  double plan_latency = 0.0;
 };
 
 // the mission state machine: take off, survey, then on a landing signal choose a site, plan,
@@ -60,9 +64,9 @@ struct MissionServices {
 // every decision logged with its reason.
 class Mission {
  public:
-  // launch_W: the ground point the vehicle starts from (m). throws std::invalid_argument on
-  // invalid options or a missing plan service
-  Mission(const MissionOptions& options, const Eigen::Vector3d& launch_W, MissionServices services);
+  // throws std::invalid_argument on invalid options or a missing plan service. the launch
+  // point is the vehicle's own: the ground under the estimate when the alignment finishes
+  Mission(const MissionOptions& options, MissionServices services);
 
   void OnOperator(const OperatorCommand& command);
   void OnBattery(const msgs::BatteryStatus& battery);
@@ -78,6 +82,10 @@ class Mission {
   // m, the ground point being landed on (a site, or the launch point); nullopt before
   std::optional<Eigen::Vector3d> target_W() const { return target_W_; }
   const std::vector<DecisionLogEntry>& decisions() const { return decisions_; }
+  // m, the ground point the vehicle believes it started from; nullopt before the alignment
+  std::optional<Eigen::Vector3d> launch_W() const { return launch_W_; }
+  // a plan asked for and not yet delivered
+  bool planning() const { return pending_.has_value(); }
   // the plan being flown, once there is one
   const std::optional<planning::LandingPlan>& plan() const { return plan_; }
   const LegPath& survey_path() const { return survey_; }
@@ -99,6 +107,20 @@ class Mission {
                              const std::string& why);
   MissionCommand EnterSelect(const MissionInput& in, const std::string& why);
   MissionCommand StartReturnToLaunch(const MissionInput& in, const std::string& why);
+  // a plan that was asked for at request_t, as it arrives at in.t
+  struct PendingPlan {
+    double request_t = 0.0;  // s
+    double ready_t = 0.0;    // s
+    bool to_launch = false;  // the return to launch, else a site
+    RankedSite site;         // a site's, with why it ranked first
+    std::string why;         // the return to launch's reason
+    planning::LandingPlan plan;
+  };
+  // the estimate to plan from: with a planner latency the vehicle holds where it is until the
+  // plan arrives, so the plan starts there at rest
+  msgs::StateEstimate PlanStart(const MissionInput& in) const;
+  MissionCommand TakeSitePlan(const MissionInput& in, PendingPlan pending);
+  MissionCommand TakeLaunchPlan(const MissionInput& in, PendingPlan pending);
   // takes in the landing signals; true when a trigger is in force and a site can be tried
   bool CheckSignals(const MissionInput& in);
   void Raise(double t, LandingTrigger trigger, const std::string& why);
@@ -106,8 +128,9 @@ class Mission {
   bool Flying() const;
 
   MissionOptions options_;
-  Eigen::Vector3d launch_W_;
+  std::optional<Eigen::Vector3d> launch_W_;  // m, set at the alignment
   MissionServices services_;
+  std::optional<PendingPlan> pending_;
 
   MissionState state_ = MissionState::kIdle;
   LandingTrigger trigger_ = LandingTrigger::kNone;

@@ -31,8 +31,11 @@ struct MissionOptions {
   SurveyEndAction survey_end = SurveyEndAction::kHold;
 
   // the straight-line return to launch, flown when the planner finds no way back
-  double descent_speed = 0.5;      // m/s, of its vertical descent onto the launch point
-  double touchdown_height = 0.25;  // m, body origin above the ground where its descent ends
+  double descent_speed = 0.5;  // m/s, of its vertical descent onto the launch point
+  // m, body origin above the ground with the vehicle on its feet: where that descent ends, and
+  // how far below the estimate at the alignment the launch point lies (the vehicle's own idea
+  // of where it started)
+  double touchdown_height = 0.25;
 
   // landing signals
   double low_battery_threshold = 0.3;  // state of charge (0..1) below which the vehicle lands

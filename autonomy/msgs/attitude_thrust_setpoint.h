@@ -13,7 +13,9 @@ struct AttitudeThrustSetpoint {
     kMotorsOff,  // all rotors stopped (after touchdown, or to cut the motors)
   };
 
-  double t = 0.0;  // s, sim time the setpoint was issued
+  // s, sim time the setpoint reaches the flight controller: it takes effect at the first control
+  // cycle at or after it (the on-board computer's compute time and link come before)
+  double t = 0.0;
   Mode mode = Mode::kMotorsOff;
 
   // desired attitude: maps vectors from B into W (ENU world, FLU body)

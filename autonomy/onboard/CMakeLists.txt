@@ -2,6 +2,7 @@
 # telemetry out (estimator, site pipeline, OctoMap, TSDF mesh, planner, controller, mission)
 lander_add_module(onboard
   SOURCES
+    delayed_process.cc
     onboard.cc
     onboard_options.cc
   DEPS lander::core lander::msgs lander::estimation lander::perception lander::mapping

@@ -46,31 +46,65 @@ Eigen::Isometry3d BodyPose(const msgs::StateEstimate& estimate) {
 double DetectorTiming::MedianWallMs() const { return Median(wall_ms); }
 double DetectorTiming::MedianCpuMs() const { return Median(cpu_ms); }
 
-Onboard::Onboard(const OnboardOptions& options, const Eigen::Vector3d& start_p_W)
+Onboard::Onboard(const OnboardOptions& options)
     : options_(ValidOrThrow(options, "OnboardOptions")),
-      start_p_W_(start_p_W),
-      estimator_(options.estimation,
-                 start_p_W + options.control.landing.gear_height * Eigen::Vector3d::UnitZ()),
+      estimator_(options.estimation),
       pipeline_(WithLayers(options.perception, options.artifacts.keep_layers)),
       map_(options.octomap),
       mesh_(options.mesh),
       controller_(options.control),
-      mission_(options.mission, start_p_W,
+      mission_(options.mission,
                mission::MissionServices{
                    [this](const msgs::StateEstimate& state, const Eigen::Vector3d& site_W) {
                      return planning::PlanLanding(map_.tree(), state, site_W, options_.planning);
-                   }}) {}
+                   },
+                   options.latency.planner}),
+      vo_process_(options.latency.vo),
+      detector_process_(options.latency.detector),
+      mapping_process_(options.latency.mapping) {}
 
-void Onboard::OnImu(const msgs::ImuSample& imu) { estimator_.OnImu(imu); }
-void Onboard::OnGps(const msgs::GpsFix& fix) { estimator_.OnGps(fix); }
-void Onboard::OnBaro(const msgs::BaroSample& baro) { estimator_.OnBaro(baro); }
+void Onboard::Advance(double t) {
+  // the earliest due first; among equals VO, then mapping, then the detector (the order the
+  // frame's consumers ran in when they took no time)
+  DelayedProcess* processes[] = {&vo_process_, &mapping_process_, &detector_process_};
+  for (;;) {
+    DelayedProcess* next = nullptr;
+    for (DelayedProcess* p : processes) {
+      if (p->due() <= t && (!next || p->due() < next->due())) next = p;
+    }
+    if (!next) return;
+    next->DeliverDue(t);
+  }
+}
+
+void Onboard::OnImu(const msgs::ImuSample& imu) {
+  Advance(imu.t);
+  estimator_.OnImu(imu);
+}
+
+void Onboard::OnGps(const msgs::GpsFix& fix) {
+  Advance(fix.t);
+  estimator_.OnGps(fix);
+}
+
+void Onboard::OnBaro(const msgs::BaroSample& baro) {
+  Advance(baro.t);
+  estimator_.OnBaro(baro);
+}
+
+void Onboard::OnMag(const msgs::MagSample& mag) {
+  Advance(mag.t);
+  estimator_.OnMag(mag);
+}
 
 void Onboard::OnBattery(const msgs::BatteryStatus& battery) {
+  Advance(battery.t);
   telemetry_.state_of_charge = battery.state_of_charge;
   mission_.OnBattery(battery);
 }
 
 void Onboard::OnLink(const msgs::LinkStatus& link) {
+  Advance(link.t);
   telemetry_.link_connected = link.connected;
   mission_.OnLink(link);
 }
@@ -78,64 +112,99 @@ void Onboard::OnLink(const msgs::LinkStatus& link) {
 void Onboard::OnOperator(const mission::OperatorCommand& command) { mission_.OnOperator(command); }
 
 void Onboard::OnStereo(const msgs::StereoFrame& frame) {
+  Advance(frame.t);
   ++telemetry_.frames;
-  if (options_.estimation.use_vo) estimator_.OnStereo(frame);
+  if (options_.estimation.use_vo && estimator_.health().aligned) {
+    // tracked when taken (its keyframes follow the frames it takes), fused when delivered, at
+    // the frame's time
+    if (!vo_process_.Busy(frame.t)) {
+      estimation::VoResult vo = estimator_.Track(frame);
+      vo_process_.Submit(frame.t, [this, t = frame.t, vo = std::move(vo), T_B_C = frame.T_B_C] {
+        estimator_.OnVo(t, vo, T_B_C);
+      });
+    } else {
+      vo_process_.Submit(frame.t, {});  // counted as dropped
+    }
+  }
+  telemetry_.vo_frames_dropped = vo_process_.dropped();
   if (frame.depth.empty()) return;
   const msgs::StateEstimate estimate = estimator_.Estimate();
   // a bad pose would smear the map and misplace every site: only a healthy, aligned estimate
   if (!estimator_.health().aligned || !estimate.healthy) return;
   // the camera pose from the estimated body pose and the camera's mounting
   const Eigen::Isometry3d T_W_C = BodyPose(estimate) * frame.T_B_C;
+  // the inputs outlive the frame when a process takes time
+  const bool late = options_.latency.detector > 0.0 || options_.latency.mapping > 0.0;
+  const cv::Mat depth = late ? frame.depth.clone() : frame.depth;
 
   using mission::MissionState;
   const MissionState state = mission_.state();
   const bool airborne_search = state == MissionState::kTakeoff || state == MissionState::kSurvey ||
                                state == MissionState::kSelectSite ||
                                state == MissionState::kReturnToLaunch;
-  const bool high_enough = estimate.p_W.z() - start_p_W_.z() >= options_.rates.min_detection_height;
+  const double launch_z = mission_.launch_W() ? mission_.launch_W()->z() : 0.0;
+  const bool high_enough =
+      mission_.launch_W() && estimate.p_W.z() - launch_z >= options_.rates.min_detection_height;
   if (airborne_search && high_enough &&
       Due(frame.t, last_detection_t_, options_.rates.detection_rate)) {
-    last_detection_t_ = frame.t;
     perception::FrameInput input;
-    input.depth = frame.depth;
+    input.depth = depth;
     input.intrinsics = frame.intrinsics;
     input.T_W_C = T_W_C;
     input.vehicle_p_W = estimate.p_W;
     input.footprint_radius = options_.footprint_radius;
-    const int number = pipeline_.frames();
-    perception::Stopwatch watch;
-    perception::PipelineResult result = pipeline_.Process(input);
-    const perception::Elapsed elapsed = watch.Lap();
-    detector_timing_.wall_ms.push_back(elapsed.ms);
-    detector_timing_.cpu_ms.push_back(elapsed.cpu_ms);
-    ++telemetry_.detector_calls;
-    sites_ = result.clusters.sites;
-
-    ChoosingFrame kept;
-    kept.result = std::move(result);
-    kept.depth = frame.depth.clone();
-    kept.left = frame.left.clone();
-    kept.intrinsics = frame.intrinsics;
-    kept.T_W_C = T_W_C;
+    msgs::StereoFrame kept;  // what the choosing frame keeps of it
     kept.t = frame.t;
-    kept.frame = number;
-    KeepFrame(std::move(kept));
+    kept.left = late ? frame.left.clone() : frame.left;
+    if (detector_process_.Submit(frame.t, [this, input = std::move(input), kept = std::move(kept)] {
+          Detect(input, kept);
+        })) {
+      last_detection_t_ = frame.t;
+      ++telemetry_.detector_frames_taken;
+    }
+    telemetry_.detector_frames_dropped = detector_process_.dropped();
   }
 
   // mapping runs in every flight state: the planner needs the map around the site too
   const bool flying = state != MissionState::kIdle && state != MissionState::kAligning &&
                       state != MissionState::kLanded;
   if (flying && Due(frame.t, last_mapping_t_, options_.rates.mapping_rate)) {
-    last_mapping_t_ = frame.t;
-    map_.Insert(frame.depth, frame.intrinsics, T_W_C);
-    ++telemetry_.map_insertions;
+    if (mapping_process_.Submit(frame.t, [this, depth, intrinsics = frame.intrinsics, T_W_C] {
+          map_.Insert(depth, intrinsics, T_W_C);
+          ++telemetry_.map_insertions;
+        })) {
+      last_mapping_t_ = frame.t;
+    }
+    telemetry_.map_frames_dropped = mapping_process_.dropped();
   }
+  // the operator's mesh: nothing on board acts on it, so it takes no modelled time
   if (flying && options_.build_mesh && Due(frame.t, last_mesh_t_, options_.rates.mesh_rate)) {
     last_mesh_t_ = frame.t;
     if (mesh_.Integrate(frame.depth, frame.left, frame.intrinsics, T_W_C).ok()) {
       ++telemetry_.mesh_integrations;
     }
   }
+}
+
+void Onboard::Detect(const perception::FrameInput& input, const msgs::StereoFrame& frame) {
+  const int number = pipeline_.frames();
+  perception::Stopwatch watch;
+  perception::PipelineResult result = pipeline_.Process(input);
+  const perception::Elapsed elapsed = watch.Lap();
+  detector_timing_.wall_ms.push_back(elapsed.ms);
+  detector_timing_.cpu_ms.push_back(elapsed.cpu_ms);
+  ++telemetry_.detector_calls;
+  sites_ = result.clusters.sites;
+
+  ChoosingFrame kept;
+  kept.result = std::move(result);
+  kept.depth = input.depth.clone();
+  kept.left = frame.left.clone();
+  kept.intrinsics = input.intrinsics;
+  kept.T_W_C = input.T_W_C;
+  kept.t = frame.t;
+  kept.frame = number;
+  KeepFrame(std::move(kept));
 }
 
 void Onboard::KeepFrame(ChoosingFrame frame) {
@@ -172,6 +241,7 @@ void Onboard::PickChoosingFrame() {
 }
 
 msgs::AttitudeThrustSetpoint Onboard::Update(double t) {
+  Advance(t);
   const msgs::StateEstimate estimate = estimator_.Estimate();
   mission::MissionInput input;
   input.t = t;
@@ -201,7 +271,7 @@ msgs::AttitudeThrustSetpoint Onboard::Update(double t) {
   PickChoosingFrame();
 
   msgs::AttitudeThrustSetpoint setpoint = controller_.Update(estimate);
-  setpoint.t = t;
+  setpoint.t = t + options_.latency.mpc;
 
   telemetry_.t = t;
   telemetry_.estimate = estimate;

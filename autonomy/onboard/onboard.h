@@ -17,8 +17,10 @@
 #include "autonomy/msgs/gps_fix.h"
 #include "autonomy/msgs/imu_sample.h"
 #include "autonomy/msgs/link_status.h"
+#include "autonomy/msgs/mag_sample.h"
 #include "autonomy/msgs/state_estimate.h"
 #include "autonomy/msgs/stereo_frame.h"
+#include "autonomy/onboard/delayed_process.h"
 #include "autonomy/onboard/onboard_options.h"
 #include "autonomy/perception/site_pipeline.h"
 
@@ -42,9 +44,14 @@ struct Telemetry {
   double state_of_charge = 1.0;           // of the last battery report
   bool link_connected = true;             // of the last link report
   int frames = 0;                         // stereo frames received
-  int detector_calls = 0;
-  int map_insertions = 0;
+  int detector_frames_taken = 0;          // frames the detector started on
+  int detector_calls = 0;                 // detector outputs delivered
+  int map_insertions = 0;                 // delivered
   int mesh_integrations = 0;
+  // frames a process was due to take but could not, still busy with an earlier one
+  int detector_frames_dropped = 0;
+  int vo_frames_dropped = 0;
+  int map_frames_dropped = 0;
 };
 
 // the detector frame that chose the landing site, kept for the paper's figure 5
@@ -71,21 +78,25 @@ struct DetectorTiming {
 // position controller.
 class Onboard {
  public:
-  // start_p_W: the launch point where the feet rest (m, as sim::StartPose::p_W); the body
-  // origin the estimator aligns at lies control.landing.gear_height above it.
-  // throws std::invalid_argument on invalid options
-  Onboard(const OnboardOptions& options, const Eigen::Vector3d& start_p_W);
+  // the vehicle knows where it is only from its sensors: the estimator aligns at rest from the
+  // accelerometer, the compass, GPS and the barometer, and the mission's launch point is the
+  // ground under that estimate. throws std::invalid_argument on invalid options
+  explicit Onboard(const OnboardOptions& options);
 
+  // every message first delivers the outputs of the processes (options.latency) due by its time
   void OnImu(const msgs::ImuSample& imu);
   void OnGps(const msgs::GpsFix& fix);
   void OnBaro(const msgs::BaroSample& baro);
+  void OnMag(const msgs::MagSample& mag);
   void OnBattery(const msgs::BatteryStatus& battery);
   void OnLink(const msgs::LinkStatus& link);
-  // VO always; detection and mapping at their rates (frame.depth is the depth image)
+  // VO always; detection and mapping at their rates (frame.depth is the depth image); each
+  // process that is still busy with an earlier frame drops this one
   void OnStereo(const msgs::StereoFrame& frame);
   void OnOperator(const mission::OperatorCommand& command);  // the planned landing signal
 
-  // one cycle at sim time t (s), at the setpoint rate (50 Hz): mission, then controller
+  // one cycle at sim time t (s), at the setpoint rate (50 Hz): mission, then controller. the
+  // setpoint is stamped with the time it reaches the autopilot, t + latency.mpc
   msgs::AttitudeThrustSetpoint Update(double t);
 
   const Telemetry& telemetry() const { return telemetry_; }
@@ -104,17 +115,23 @@ class Onboard {
   const OnboardOptions& options() const { return options_; }
 
  private:
+  // delivers every process output due by t, in the order they fall due
+  void Advance(double t);
+  void Detect(const perception::FrameInput& input, const msgs::StereoFrame& frame);
   void KeepFrame(ChoosingFrame frame);
   void PickChoosingFrame();
 
   OnboardOptions options_;
-  Eigen::Vector3d start_p_W_;
   estimation::StateEstimator estimator_;
   perception::SitePipeline pipeline_;
   mapping::OccupancyMap map_;
   mapping::TsdfMap mesh_;
   control::PositionController controller_;
   mission::Mission mission_;
+
+  DelayedProcess vo_process_;
+  DelayedProcess detector_process_;
+  DelayedProcess mapping_process_;
 
   Telemetry telemetry_;
   DetectorTiming detector_timing_;

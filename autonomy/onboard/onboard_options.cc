@@ -25,6 +25,15 @@ std::string ArtifactOptions::Validate() const {
   return "";
 }
 
+std::string LatencyOptions::Validate() const {
+  const std::pair<const char*, double> latencies[] = {
+      {"detector", detector}, {"vo", vo}, {"mapping", mapping}, {"planner", planner}, {"mpc", mpc}};
+  for (const auto& [field, value] : latencies) {
+    if (!IsNonNegative(value)) return FieldError(field, value, "must be >= 0 (s)");
+  }
+  return "";
+}
+
 std::string OnboardOptions::Validate() const {
   if (std::string e = Nested("estimation", estimation.Validate()); !e.empty()) return e;
   if (std::string e = Nested("perception", perception.Validate()); !e.empty()) return e;
@@ -35,6 +44,15 @@ std::string OnboardOptions::Validate() const {
   if (std::string e = Nested("control", control.Validate()); !e.empty()) return e;
   if (std::string e = Nested("mission", mission.Validate()); !e.empty()) return e;
   if (std::string e = Nested("artifacts", artifacts.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("latency", latency.Validate()); !e.empty()) return e;
+  // a VO result is fused at its own time by replaying the history the estimator keeps
+  if (latency.vo > estimation.replay_window) {
+    return FieldError("latency.vo", latency.vo,
+                      "must be <= estimation.replay_window (" +
+                          std::to_string(estimation.replay_window) +
+                          " s): its results would come "
+                          "too late to fuse");
+  }
   if (!IsPositive(footprint_radius)) {
     return FieldError("footprint_radius", footprint_radius, "must be > 0");
   }

@@ -33,6 +33,30 @@ struct ArtifactOptions {
   std::string Validate() const;
 };
 
+// how long each on-board process whose output the vehicle acts on takes, in simulated time: its
+// output reaches the rest of the vehicle this long after its input's timestamp, and meanwhile
+// the vehicle flies on the previous one (DelayedProcess). 0 delivers at once. the defaults are
+// the paper's platform, a Jetson TX2 beside the DJI N1 (section IV-B)
+struct LatencyOptions {
+  // s per frame: the detector's total in the paper's Table I, 167.5 +- 61.4 ms per 640x480
+  // frame (on an i7-8750H; the TX2 is no faster, so this is the least it takes there)
+  double detector = 0.17;
+  // s per frame: stereo ORB tracking, of the order of ORB-SLAM2's per-frame tracking time
+  // (Mur-Artal and Tardos 2017) on an embedded GPU board; the filter fuses it at its own time
+  double vo = 0.03;
+  // s per depth image: OctoMap ray casting at 0.5 m over 20 m (Hornung et al. 2013); not in the
+  // paper, of the order of what this insertion costs here (lander_bench Mapping/*) on a TX2 core
+  double mapping = 0.1;
+  // s per plan: RRT* on the OctoMap, line-of-sight pruning and the nonlinear minimum-snap time
+  // allocation (Richter, Bry and Roy 2016); not in the paper, a half second on the TX2
+  double planner = 0.5;
+  // s per setpoint: the position MPC's solve and the link to the autopilot, a few ms for a
+  // linear MPC of this size (Kamel, Burri and Siegwart 2017)
+  double mpc = 0.005;
+
+  std::string Validate() const;
+};
+
 struct OnboardOptions {
   estimation::StateEstimatorOptions estimation;
   perception::PerceptionOptions perception;  // the "sim" preset by default
@@ -42,6 +66,7 @@ struct OnboardOptions {
   control::ControllerOptions control;
   mission::MissionOptions mission;
   ArtifactOptions artifacts;
+  LatencyOptions latency;
   double footprint_radius = 0.5;  // m, the vehicle's radius for the detector
   // the operator's mesh (TSDF at 0.1 m, paper section III-C), fused at rates.mesh_rate
   bool build_mesh = true;

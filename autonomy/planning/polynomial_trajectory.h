@@ -49,6 +49,9 @@ class PolynomialTrajectory {
   PolynomialTrajectory(std::vector<PolynomialSegment> segments, double start_time);
 
   double start_time() const { return start_time_; }
+  // moves the whole trajectory (and its heading profile) to begin at sim time t instead: a plan
+  // delivered late is flown from its beginning when it arrives
+  void Restart(double t) { start_time_ = t; }
   double end_time() const { return start_time_ + duration_; }
   double Duration() const { return duration_; }
   bool empty() const { return segments_.empty(); }

@@ -6,5 +6,6 @@ lander_add_module(sim_sensors
     gps_model.cc
     imu_model.cc
     link_model.cc
+    mag_model.cc
     wind_model.cc
   DEPS lander::core lander::msgs Eigen3::Eigen)

@@ -41,8 +41,8 @@ std::string ImuOptions::Validate() const {
   return "";
 }
 
-ImuModel::ImuModel(const ImuOptions& options, uint64_t seed)
-    : options_(options), random_(seed, "imu") {
+ImuModel::ImuModel(const ImuOptions& options, uint64_t seed, std::string_view stream)
+    : options_(options), random_(seed, stream) {
   ValidOrThrow(options_, "ImuOptions");
   accel_bias_ = options_.accel_bias_initial_sigma * GaussianVector(random_);
   gyro_bias_ = options_.gyro_bias_initial_sigma * GaussianVector(random_);

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "autonomy/msgs/imu_sample.h"
 #include "core/random_stream.h"
@@ -28,8 +29,10 @@ struct ImuOptions {
 // a strapdown imu: truth + random-walk bias + white noise, per axis, on both triads.
 class ImuModel {
  public:
-  // throws std::invalid_argument if the options are invalid
-  ImuModel(const ImuOptions& options, uint64_t seed);
+  // throws std::invalid_argument if the options are invalid. `stream` names the random stream:
+  // each physical imu on the vehicle has its own (the on-board computer's "imu", the
+  // autopilot's "autopilot.imu"), so their noise and biases are independent
+  ImuModel(const ImuOptions& options, uint64_t seed, std::string_view stream = "imu");
 
   // one sample at sim time t; the biases step by the time since the previous sample
   msgs::ImuSample Measure(double t, const Eigen::Vector3d& specific_force_B,

@@ -31,12 +31,14 @@ struct SurveyOptions {
 };
 
 // one recorded event, in the order the simulator produced them: what the estimator may see (imu,
-// baro, gps, vo results of the rendered frames), with ground truth beside it for scoring only
+// baro, gps, compass, vo results of the rendered frames), with ground truth beside it for
+// scoring only
 struct SurveyEvent {
-  enum class Kind { kImu, kBaro, kGps, kVo } kind;
+  enum class Kind { kImu, kBaro, kGps, kMag, kVo } kind;
   msgs::ImuSample imu;
   msgs::BaroSample baro;
   msgs::GpsFix gps;
+  msgs::MagSample mag;
   VoResult vo;
   double t = 0.0;                // s, sim time of the event
   Eigen::Vector3d true_p_W;      // m, body origin (scoring only)
@@ -83,6 +85,7 @@ SurveyFlight FlySurvey(const SurveyOptions& options) {
         if (events.imu) record(SurveyEvent::Kind::kImu).imu = *events.imu;
         if (events.baro) record(SurveyEvent::Kind::kBaro).baro = *events.baro;
         if (events.gps) record(SurveyEvent::Kind::kGps).gps = *events.gps;
+        if (events.mag) record(SurveyEvent::Kind::kMag).mag = *events.mag;
       },
       [&](const test_support::SurveyFrame& frame) {
         if (!frame.rendered.status.ok()) return;
@@ -109,7 +112,11 @@ struct Replay {
 Replay ReplayFlight(const SurveyFlight& flight, bool use_gps,
                     std::optional<TimeWindow> dropout = {}) {
   const SurveyEvent& first = flight.events.front();
-  StateEstimator estimator(StateEstimatorOptions{}, first.true_p_W);
+  // aligned at rest from the recorded sensors; without GPS at the launch point at once (the
+  // origin of W, where the flight starts), before the vehicle leaves the ground
+  StateEstimatorOptions options;
+  if (!use_gps) options.alignment.gps_timeout = 0.0;
+  StateEstimator estimator(options);
   Replay r;
   double sum2 = 0.0;
   int n = 0;
@@ -124,6 +131,9 @@ Replay ReplayFlight(const SurveyFlight& flight, bool use_gps,
         break;
       case SurveyEvent::Kind::kBaro:
         estimator.OnBaro(e.baro);
+        break;
+      case SurveyEvent::Kind::kMag:
+        estimator.OnMag(e.mag);
         break;
       case SurveyEvent::Kind::kGps: {
         if (!use_gps) break;

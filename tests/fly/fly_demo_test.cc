@@ -36,6 +36,25 @@ TEST(FlyDemo, SameSeedGivesByteIdenticalTrajectoryAndAnotherSeedDiffers) {
   std::filesystem::remove_all(dir);
 }
 
+// without wind nothing random reached the loop while the autopilot flew on the true attitude;
+// on its own imu (and its own noise) seeds 3 and 4 fly apart, as `lander fly --seed 3` / `4` do
+TEST(FlyDemo, InCalmAirTheAutopilotsOwnImuMakesTheSeedMatter) {
+  fly::FlyOptions options;
+  options.duration = 8.0;
+  options.seed = 3;
+  const fly::FlyResult three = fly::RunFly(options);
+  options.seed = 4;
+  const fly::FlyResult four = fly::RunFly(options);
+  EXPECT_NE(three.trajectory_csv, four.trajectory_csv);
+  for (const fly::FlyResult* r : {&three, &four}) {
+    const auto& error = r->summary["autopilot"]["attitude_error_deg"];
+    ASSERT_TRUE(error["rms"].is_number()) << r->summary.dump(2);
+    EXPECT_GT(error["rms"].get<double>(), 0.0);
+    EXPECT_LE(error["max"].get<double>(), 2.0);
+    EXPECT_GE(error["max"].get<double>(), error["rms"].get<double>());
+  }
+}
+
 TEST(FlyDemo, TrajectoryHasTheDocumentedHeaderAndOneRowPerFiftiethOfASecond) {
   fly::FlyOptions options;
   options.duration = 2.0;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <iostream>
 
@@ -96,6 +97,58 @@ TEST(Mission, PlannedSignalLandsAtTheSiteTheOperatorPickedById) {
   EXPECT_EQ(run.mission().state(), MissionState::kLanded);
   EXPECT_EQ(*run.mission().chosen_site_id(), 7);
   EXPECT_TRUE(LogHas(run.mission(), "operator command ignored: the mission is in landed"));
+}
+
+// the planner's compute time (onboard.latency.planner): the vehicle holds its hover until the
+// plan comes, so a 2 s planner holds it 2 s longer before the approach than an instant one, and
+// the plan is flown from its beginning when it arrives
+TEST(Mission, APlannerLatencyHoldsTheHoverThatMuchLongerBeforeTheApproach) {
+  struct Flight {
+    double hold = 0.0;                // s from the signal's hold to the approach
+    Eigen::Vector3d held_at, from_W;  // m, where it held, where the approach began
+  };
+  const auto fly = [](double latency) {
+    ScriptedMission run(SmallSurvey(), Eigen::Vector3d::Zero(), latency);
+    run.sites = {Site(7, {8.0, 3.0, 0.5})};
+    run.RunFor(15.0);
+    run.mission().OnOperator({run.t(), OperatorCommand::kLandAtSite, 7, {}});
+    Flight f;
+    EXPECT_TRUE(run.RunUntil(kLongEnough, [&] {
+      return run.mission().state() == MissionState::kSelectSite ||
+             run.mission().state() == MissionState::kApproach;
+    }));
+    f.held_at = run.p_W();
+    EXPECT_TRUE(run.RunUntilState(kLongEnough, MissionState::kApproach));
+    f.from_W = run.p_W();
+    EXPECT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+    EXPECT_NEAR((run.p_W().head<2>() - Eigen::Vector2d(8.0, 3.0)).norm(), 0.0, 0.05);
+    ExpectWellFormedLog(run.mission());
+    double select_t = NAN;
+    for (const DecisionLogEntry& e : run.mission().decisions()) {
+      if (e.to == MissionState::kSelectSite && std::isnan(select_t)) select_t = e.t;
+    }
+    f.hold = ChoiceOf(run.mission())->t - select_t;
+    return f;
+  };
+  const Flight instant = fly(0.0), two_seconds = fly(2.0);
+  std::printf("  measured: hover before the approach %.2f s (planner instant), %.2f s (2 s)\n",
+              instant.hold, two_seconds.hold);
+  EXPECT_NEAR(two_seconds.hold - instant.hold, 2.0, ScriptedMission::kDt + 1e-9);
+  // it held where it was when the signal came, and the approach began there
+  EXPECT_NEAR((two_seconds.from_W - two_seconds.held_at).norm(), 0.0, 0.05);
+}
+
+// the launch point is the vehicle's own idea: the ground under its estimate at the alignment
+TEST(Mission, TheLaunchPointComesFromTheAlignedEstimate) {
+  const Eigen::Vector3d launch(0.7, -0.4, 0.0);
+  ScriptedMission run(SmallSurvey(), launch);
+  EXPECT_FALSE(run.mission().launch_W().has_value());
+  ASSERT_TRUE(run.RunUntilState(10.0, MissionState::kTakeoff));
+  ASSERT_TRUE(run.mission().launch_W().has_value());
+  EXPECT_NEAR((*run.mission().launch_W() - launch).norm(), 0.0, 1e-12);
+  // and the climb goes straight up from it
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  EXPECT_NEAR((run.p_W().head<2>() - launch.head<2>()).norm(), 0.0, 1e-6);
 }
 
 TEST(Mission, PlannedSignalByPointPicksTheSiteNearestThePoint) {

@@ -40,7 +40,12 @@ TEST(OnboardSim, SurveysThenLandsOnItsFeetAtTheSiteNearestTheOperatorsPoint) {
   options.mission.survey_min_W = Eigen::Vector2d(0.0, 0.0);
   options.mission.survey_max_W = Eigen::Vector2d(4.0, 0.0);  // one 4 m lane
   options.mission.survey_altitude = 7.0;
-  Onboard onboard(options, sim_options.start.p_W);
+  // a detector slower than the camera (5 Hz here) takes every third frame and drops the two
+  // that come while it works: with every frame due (rate 0), 0.45 s busy per frame taken
+  options.rates.detection_rate = 0.0;
+  options.latency.detector = 0.45;
+  // the vehicle is told nothing of where it stands: it aligns on its own sensors
+  Onboard onboard(options);
 
   const Eigen::Vector3d point_W(3.0, 1.0, 0.0);
   const double command_time = 16.0;  // s, during the survey lane
@@ -53,6 +58,7 @@ TEST(OnboardSim, SurveysThenLandsOnItsFeetAtTheSiteNearestTheOperatorsPoint) {
     if (events.imu) onboard.OnImu(*events.imu);
     if (events.baro) onboard.OnBaro(*events.baro);
     if (events.gps) onboard.OnGps(*events.gps);
+    if (events.mag) onboard.OnMag(*events.mag);
     if (events.battery) onboard.OnBattery(*events.battery);
     if (events.link) onboard.OnLink(*events.link);
     if (!commanded && sim.truth().t >= command_time) {
@@ -140,6 +146,11 @@ TEST(OnboardSim, SurveysThenLandsOnItsFeetAtTheSiteNearestTheOperatorsPoint) {
   EXPECT_EQ(onboard.detector_timing().wall_ms.size(),
             static_cast<size_t>(telemetry.detector_calls));
   EXPECT_GT(telemetry.detector_calls, 5);
+  // the frames dropped while the detector was busy: two for every one taken
+  std::cout << "detector: " << telemetry.detector_frames_taken << " frames taken, "
+            << telemetry.detector_frames_dropped << " dropped while busy\n";
+  EXPECT_NEAR(telemetry.detector_frames_dropped, 2 * telemetry.detector_frames_taken, 2);
+  EXPECT_LE(telemetry.detector_calls, telemetry.detector_frames_taken);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "autonomy/mission/mission.h"
 #include "autonomy/mission/mission_options.h"
@@ -56,9 +57,10 @@ TEST(MissionOptions, MissionRejectsInvalidOptionsAndAMissingPlanner) {
   auto plan = [](const msgs::StateEstimate&, const Eigen::Vector3d&) {
     return planning::LandingPlan{};
   };
-  EXPECT_THROW(mission::Mission(bad, Eigen::Vector3d::Zero(), {plan}), std::invalid_argument);
-  EXPECT_THROW(mission::Mission({}, Eigen::Vector3d::Zero(), {}), std::invalid_argument);
-  EXPECT_NO_THROW(mission::Mission({}, Eigen::Vector3d::Zero(), {plan}));
+  EXPECT_THROW(mission::Mission(bad, {plan}), std::invalid_argument);
+  EXPECT_THROW(mission::Mission({}, {}), std::invalid_argument);
+  EXPECT_NO_THROW(mission::Mission({}, {plan}));
+  EXPECT_THROW(mission::Mission({}, {plan, -1.0}), std::invalid_argument);
 }
 
 TEST(OnboardOptions, DefaultsAreValid) { EXPECT_EQ(onboard::OnboardOptions{}.Validate(), ""); }
@@ -85,12 +87,62 @@ TEST(OnboardOptions, NestedErrorsCarryTheirPath) {
   o = {};
   o.octomap.resolution = 0;
   EXPECT_EQ(o.Validate().rfind("octomap.", 0), 0u) << o.Validate();
+  o = {};
+  o.latency.detector = -0.1;
+  EXPECT_EQ(o.Validate().rfind("latency.detector = -0.1", 0), 0u) << o.Validate();
+  o = {};
+  o.latency.planner = std::nan("");
+  EXPECT_EQ(o.Validate().rfind("latency.planner = nan", 0), 0u) << o.Validate();
+  o = {};
+  o.latency.vo = 1.0;  // later than the estimator keeps its history for
+  EXPECT_EQ(o.Validate().rfind("latency.vo = 1", 0), 0u) << o.Validate();
+}
+
+// a process in simulated time: busy for its latency after each input it takes, dropping those
+// that come meanwhile. frames every 50 ms into a 170 ms detector: it takes one in four (the
+// next free frame after 170 ms is the fourth), so three in four are dropped
+TEST(DelayedProcess, DropsFramesThatComeWhileBusyAtThePredictedRate) {
+  onboard::DelayedProcess detector(0.17);
+  std::vector<double> delivered;
+  const double period = 0.05;
+  const int frames = 400;
+  for (int i = 0; i < frames; ++i) {
+    const double t = i * period;
+    detector.DeliverDue(t);
+    detector.Submit(t, [&delivered, t] { delivered.push_back(t); });
+  }
+  const int taken_every = static_cast<int>(std::ceil(0.17 / period));  // 4
+  EXPECT_EQ(detector.taken(), frames / taken_every);
+  EXPECT_EQ(detector.dropped(), frames - frames / taken_every);
+  // each output came out a latency after its frame, and no sooner
+  ASSERT_GE(delivered.size(), 2u);
+  EXPECT_DOUBLE_EQ(delivered[1] - delivered[0], taken_every * period);
+}
+
+TEST(DelayedProcess, WithoutLatencyItDeliversInsideSubmit) {
+  onboard::DelayedProcess mpc(0.0);
+  int outputs = 0;
+  for (int i = 0; i < 10; ++i) EXPECT_TRUE(mpc.Submit(0.02 * i, [&outputs] { ++outputs; }));
+  EXPECT_EQ(outputs, 10);
+  EXPECT_EQ(mpc.dropped(), 0);
+}
+
+TEST(DelayedProcess, TheOutputArrivesALatencyAfterTheInput) {
+  onboard::DelayedProcess planner(0.5);
+  bool out = false;
+  planner.Submit(10.0, [&out] { out = true; });
+  EXPECT_FALSE(planner.DeliverDue(10.49));
+  EXPECT_TRUE(planner.Busy(10.49));
+  EXPECT_FALSE(out);
+  EXPECT_TRUE(planner.DeliverDue(10.5));
+  EXPECT_TRUE(out);
+  EXPECT_FALSE(planner.Busy(10.5));
 }
 
 TEST(OnboardOptions, OnboardThrowsOnInvalidOptions) {
   onboard::OnboardOptions o;
   o.mission.lane_spacing = 0;
-  EXPECT_THROW(onboard::Onboard(o, Eigen::Vector3d::Zero()), std::invalid_argument);
+  EXPECT_THROW(onboard::Onboard{o}, std::invalid_argument);
 }
 
 }  // namespace

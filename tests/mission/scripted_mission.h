@@ -51,15 +51,18 @@ class ScriptedMission {
   static constexpr double kDt = 0.02;    // s, the setpoint rate
   static constexpr double kHover = 2.0;  // m, the scripted planner's hover height
 
+  // the vehicle rests on its feet at launch_W: its estimate, the body origin, stands the
+  // landing gear (options.touchdown_height) above it, and the mission takes its launch point
+  // from that estimate. plan_latency: s, the scripted planner's (MissionServices)
   explicit ScriptedMission(const MissionOptions& options,
-                           const Eigen::Vector3d& launch_W = Eigen::Vector3d::Zero())
+                           const Eigen::Vector3d& launch_W = Eigen::Vector3d::Zero(),
+                           double plan_latency = 0.0)
       : launch_W_(launch_W),
-        p_W_(launch_W),
-        mission_(options, launch_W,
-                 MissionServices{
-                     [this](const msgs::StateEstimate& state, const Eigen::Vector3d& site_W) {
-                       return Plan(state, site_W);
-                     }}) {}
+        p_W_(launch_W + options.touchdown_height * Eigen::Vector3d::UnitZ()),
+        mission_(options, MissionServices{
+                              [this](const msgs::StateEstimate& state,
+                                     const Eigen::Vector3d& site_W) { return Plan(state, site_W); },
+                              plan_latency}) {}
 
   Mission& mission() { return mission_; }
   double t() const { return t_; }

@@ -8,6 +8,7 @@ lander_add_test(render_test LABEL render
     depth_buffer_test.cc
     depth_image_io_test.cc
     frustum_cull_test.cc
+    image_noise_test.cc
     intrinsics_test.cc
     options_test.cc
     render_depth_test.cc

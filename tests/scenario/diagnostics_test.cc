@@ -67,6 +67,42 @@ TEST(ScenarioDiagnostics, OutOfRangeFromTheOptionsValidate) {
   ExpectOne("mission:\n  survey:\n    max: [100, 5]\n", "[100, 5]", "outside the world");
 }
 
+// issue #15's keys: latencies, image noise, the compass and the autopilot's filter are checked
+// like every other field, each at its place
+TEST(ScenarioDiagnostics, LatenciesNoiseAndCompassAreValidated) {
+  ExpectOne("onboard:\n  latency:\n    detector: -0.1\n", "-0.1",
+            "out of range: onboard.latency.detector = -0.1: must be >= 0");
+  ExpectOne("onboard:\n  latency:\n    planner: nan\n", "nan",
+            "wrong type: onboard.latency.planner: expected a finite number, got 'nan'");
+  ExpectOne("onboard:\n  latency:\n    mpc: soon\n", "soon",
+            "wrong type: onboard.latency.mpc: expected a number, got 'soon'");
+  ExpectOne("onboard:\n  latency:\n    vo: 2\n", "2",
+            "onboard.latency.vo = 2: must be <= estimation.replay_window");
+  ExpectOne("camera:\n  noise:\n    read_noise: -1\n", "-1",
+            "out of range: camera.noise.read_noise = -1: must be >= 0");
+  ExpectOne("camera:\n  noise:\n    conversion_gain: nan\n", "nan",
+            "wrong type: camera.noise.conversion_gain: expected a finite number, got 'nan'");
+  ExpectOne("camera:\n  noise:\n    auto_exposure: sometimes\n", "sometimes",
+            "expected true or false");
+  ExpectOne("camera:\n  noise:\n    max_gain: 0.1\n", "0.1",
+            "out of range: camera.noise.max_gain = 0.1: must be >= min_gain");
+  ExpectOne("sensors:\n  mag:\n    noise_sigma: -0.3\n", "-0.3",
+            "out of range: sensors.mag.noise_sigma = -0.3: must be >= 0");
+  ExpectOne("sensors:\n  mag:\n    rate: 0\n", "0", "out of range: sensors.mag.rate = 0");
+  ExpectOne("sensors:\n  mag:\n    heading_error_deg: north\n", "north",
+            "wrong type: sensors.mag.heading_error_deg: expected a number");
+  ExpectOne("sensors:\n  mag:\n    inclination_deg: 90\n", "90",
+            "out of range: sensors.mag.inclination_deg = 90");
+  ExpectOne("faults:\n  mag_dropouts: [[10, 5]]\n", "[10, 5]",
+            "out of range: faults.mag_dropouts[0].end = 5");
+  ExpectOne("randomize:\n  mag_heading_error_deg: -2\n", "-2",
+            "out of range: randomize.mag_heading_error_deg = -2");
+  ExpectOne("flight_controller:\n  attitude_filter:\n    accel_gain: -1\n", "-1",
+            "out of range: flight_controller.attitude_filter.accel_gain = -1: must be >= 0");
+  ExpectOne("estimation:\n  alignment_min_gps_fixes: 0\n", "0",
+            "out of range: estimation.alignment_min_gps_fixes = 0: must be >= 1");
+}
+
 TEST(ScenarioDiagnostics, OutOfRangeInAListPointsAtTheElement) {
   ExpectOne("faults:\n  gps_dropouts: [[10, 20], [30, 25]]\n", "[30, 25]",
             "out of range: faults.gps_dropouts[1].end = 25: must be > start (30)");

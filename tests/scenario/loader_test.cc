@@ -144,12 +144,18 @@ TEST(ScenarioLoader, PresetsComeBeforeOverridesWhateverTheOrderInTheFile) {
 }
 
 TEST(ScenarioLoader, WhatTheVehicleKnowsFollowsTheAirframe) {
-  const LoadResult result =
-      LoadScenarioText("vehicle:\n  mass: 3.0\n  start:\n    yaw: 0.5\n", "s.yaml");
+  const LoadResult result = LoadScenarioText(
+      "vehicle:\n  mass: 3.0\n  gear_height: 0.3\n  start:\n    yaw: 0.5\n    position: [1, 2, "
+      "0]\n",
+      "s.yaml");
   ASSERT_TRUE(result.ok()) << All(result);
-  EXPECT_EQ(result.scenario->onboard.control.mass, 3.0);
-  EXPECT_EQ(result.scenario->onboard.mission.energy.mass, 3.0);
-  EXPECT_EQ(result.scenario->onboard.estimation.initial_yaw, 0.5);
+  const onboard::OnboardOptions& onboard = result.scenario->onboard;
+  EXPECT_EQ(onboard.control.mass, 3.0);
+  EXPECT_EQ(onboard.mission.energy.mass, 3.0);
+  EXPECT_EQ(onboard.estimation.alignment.gear_height, 0.3);
+  EXPECT_EQ(onboard.mission.touchdown_height, 0.3);
+  // but not where it was put: no option of the on-board stack holds the start pose
+  EXPECT_EQ(onboard.estimation.alignment.prior_p_W, Eigen::Vector3d::Zero());
 }
 
 // the right view costs a render per frame: a row-searching vo reads it (and the stereo mode)

@@ -20,7 +20,8 @@ const std::string kText =
     "  wind_speed: [2, 6]\n"
     "  initial_charge: [0.4, 0.6]\n"
     "  fault_time: 5\n"
-    "  trigger_time: 8\n";
+    "  trigger_time: 8\n"
+    "  mag_heading_error_deg: 4\n";
 
 Scenario Load(std::optional<uint64_t> seed, const std::string& text = kText) {
   const LoadResult result = LoadScenarioText(text, "r.yaml", {}, seed);
@@ -35,7 +36,7 @@ std::vector<double> Drawn(const Scenario& s) {
           s.sim.start.p_W.x(),
           s.sim.start.p_W.y(),
           s.sim.start.yaw,
-          s.onboard.estimation.initial_yaw,
+          s.sim.mag.heading_error_deg,
           s.sim.wind.steady_W.x(),
           s.sim.wind.steady_W.y(),
           s.sim.battery.initial_state_of_charge,
@@ -71,7 +72,8 @@ TEST(ScenarioRandomize, DrawsStayInTheirRanges) {
     EXPECT_LE(std::abs(s.sim.start.p_W.x()), 1.0);
     EXPECT_LE(std::abs(s.sim.start.p_W.y()), 1.0);
     EXPECT_LE(std::abs(s.sim.start.yaw), M_PI / 2 + 1e-12);
-    EXPECT_DOUBLE_EQ(s.sim.start.yaw, s.onboard.estimation.initial_yaw);
+    // the compass's error, not the start heading, is what the vehicle starts with
+    EXPECT_LE(std::abs(s.sim.mag.heading_error_deg), 4.0);
     const double speed = s.sim.wind.steady_W.head<2>().norm();
     EXPECT_GE(speed, 2.0);
     EXPECT_LE(speed, 6.0);

@@ -12,8 +12,8 @@ target_link_libraries(scenario_flight_test PRIVATE lander::run GTest::gtest GTes
 target_compile_options(scenario_flight_test PRIVATE ${LANDER_WARNINGS})
 target_compile_definitions(scenario_flight_test PRIVATE
   LANDER_SCENARIOS_DIR="${PROJECT_SOURCE_DIR}/scenarios")
-foreach(flight CollapsedBlockPlannedLanding LowBatteryLandsAtTheCheapestSite
-        CommsLossLandsNearTheStation)
+foreach(flight CollapsedBlockPlannedLanding CollapsedBlockRealStereoLanding
+        LowBatteryLandsAtTheCheapestSite CommsLossLandsNearTheStation)
   add_test(NAME scenario.${flight}
     COMMAND scenario_flight_test --gtest_filter=ScenarioFlight.${flight})
   set_tests_properties(scenario.${flight} PROPERTIES LABELS scenario TIMEOUT 1800)

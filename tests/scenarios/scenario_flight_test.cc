@@ -52,6 +52,14 @@ TEST(ScenarioFlight, CollapsedBlockPlannedLanding) {
   FlyAndExpectSafeLanding("collapsed_block_sim", {"mission.trigger.time=30"});
 }
 
+// the realistic default: stereo depth with image noise, latencies, a start from GPS and compass,
+// 2 m/s of wind with gusts (one fixed seed: the statistics are lander mc's)
+TEST(ScenarioFlight, CollapsedBlockRealStereoLanding) {
+  FlyAndExpectSafeLanding(
+      "collapsed_block_real",
+      {"mission.trigger.time=30", "sensors.mag.heading_error_deg=-3", "wind.direction_deg=120"});
+}
+
 TEST(ScenarioFlight, LowBatteryLandsAtTheCheapestSite) {
   FlyAndExpectSafeLanding("low_battery", {});
 }

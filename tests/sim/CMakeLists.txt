@@ -1,5 +1,6 @@
 lander_add_test(sim_test LABEL sim
   SOURCES
+    attitude_filter_test.cc
     flight_test.cc
     mixer_test.cc
     rate_scheduler_test.cc

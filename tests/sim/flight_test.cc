@@ -87,16 +87,23 @@ TEST(Flight, TenDegreeRollStepSettlesWithinHalfASecond) {
   const double step = 10.0 * kDeg;
   sim.SetSetpoint(Attitude(Eigen::Quaterniond(Eigen::AngleAxisd(step, Eigen::Vector3d::UnitX())),
                            weight / std::cos(step)));
+  // the response is measured from the roll held before the step: the autopilot levels on its
+  // own accelerometer, whose turn-on bias (0.02 m/s^2 1-sigma) tilts what it holds as level by
+  // up to a few tenths of a degree. that offset is its estimate's (reported below), not the loop's
+  const double roll_held = Roll(sim.truth().q_W_B);
+  Report("roll held as level before the step", roll_held / kDeg, "deg");
   const double t0 = sim.time();
   double peak = 0.0, worst_after_settling = 0.0;
   RunFor(sim, 1.5, [&](Simulator& s) {
-    const double roll = Roll(s.truth().q_W_B);
+    const double roll = Roll(s.truth().q_W_B) - roll_held;
     peak = std::max(peak, roll);
     if (s.truth().t - t0 >= 0.5)
       worst_after_settling = std::max(worst_after_settling, std::abs(roll - step));
   });
   Report("roll overshoot", (peak / step - 1.0) * 100.0, "%");
   Report("worst roll error from 0.5 s on", worst_after_settling / kDeg, "deg");
+  Report("autopilot attitude error, rms", sim.autopilot_attitude_error().RmsDeg(), "deg");
+  Report("autopilot attitude error, max", sim.autopilot_attitude_error().MaxDeg(), "deg");
   EXPECT_LT(peak, 1.2 * step) << "overshoot " << (peak / step - 1.0) * 100 << "%";
   // settled: inside a 5% band of the step from 0.5 s on
   EXPECT_LE(worst_after_settling, 0.05 * step) << worst_after_settling / kDeg << " deg";

@@ -14,6 +14,7 @@
 #include "sim/sensors/gps_model.h"
 #include "sim/sensors/imu_model.h"
 #include "sim/sensors/link_model.h"
+#include "sim/sensors/mag_model.h"
 
 namespace lander::sim {
 namespace {
@@ -326,6 +327,70 @@ TEST(GpsModelTest, SameSeedSameFixesDifferentSeedDiffers) {
 
 constexpr double kHoverThrust = 2.4 * 9.81 / 4.0;  // N per rotor, 2.4 kg quad
 constexpr std::array<double, 4> kHover = {kHoverThrust, kHoverThrust, kHoverThrust, kHoverThrust};
+
+TEST(MagModelTest, OptionsValidation) {
+  EXPECT_EQ(MagOptions{}.Validate(), "");
+  MagOptions o;
+  o.noise_sigma = -1.0;
+  EXPECT_THAT(o.Validate(), HasSubstr("noise_sigma"));
+  o = MagOptions{};
+  o.rate = kNaN;
+  EXPECT_THAT(o.Validate(), HasSubstr("rate"));
+  o = MagOptions{};
+  o.inclination_deg = 89.0;
+  EXPECT_THAT(o.Validate(), HasSubstr("inclination_deg"));
+  o = MagOptions{};
+  o.dropouts = {{5.0, 4.0}};
+  EXPECT_THAT(o.Validate(), HasSubstr("dropouts[0].end"));
+  EXPECT_THROW(MagModel(o, 1), std::invalid_argument);
+}
+
+// the mean reading is the earth's field seen in B, turned by the constant heading error; a
+// heading read off it (tilt-compensated) is the true one plus that error
+TEST(MagModelTest, ReadsTheFieldInTheBodyWithItsHeadingErrorAndNoise) {
+  MagOptions options;
+  options.heading_error_deg = 3.0;
+  MagModel mag(options, 5);
+  const double yaw = 1.1;
+  const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()));
+  const int n = 20000;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
+  for (int i = 0; i < n; ++i) {
+    const msgs::MagSample s = mag.Measure(0.1 * i, q);
+    ASSERT_TRUE(s.valid);
+    EXPECT_EQ(s.sigma, options.noise_sigma);
+    sum += s.field_B;
+    sum2 += s.field_B.cwiseAbs2();
+  }
+  const Eigen::Vector3d mean = sum / n;
+  const Eigen::Vector3d sigma = (sum2 / n - mean.cwiseAbs2()).cwiseSqrt();
+  const Eigen::Vector3d expected =
+      q.inverse() * (Eigen::AngleAxisd(-3.0 * std::numbers::pi / 180, Eigen::Vector3d::UnitZ()) *
+                     options.FieldW());
+  EXPECT_LE((mean - expected).norm(),
+            kStandardErrors * std::sqrt(3.0) * options.noise_sigma / std::sqrt(n));
+  for (int i = 0; i < 3; ++i)
+    EXPECT_NEAR(sigma[i], options.noise_sigma, 0.03 * options.noise_sigma);
+  // the heading the mean reading gives: the truth plus the error
+  const Eigen::Vector3d m_L = Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitX()) * mean;
+  EXPECT_NEAR(std::atan2(m_L.x(), m_L.y()), yaw + 3.0 * std::numbers::pi / 180, 2e-3);
+}
+
+TEST(MagModelTest, DropoutInvalidatesOnlyInsideAndKeepsTheNoiseSequence) {
+  MagOptions with;
+  with.dropouts = {{1.0, 2.0}};
+  MagModel a(MagOptions{}, 3), b(with, 3);
+  for (int i = 0; i < 40; ++i) {
+    const double t = 0.1 * i;
+    const msgs::MagSample sa = a.Measure(t, Eigen::Quaterniond::Identity());
+    const msgs::MagSample sb = b.Measure(t, Eigen::Quaterniond::Identity());
+    EXPECT_EQ(sb.valid, !(t >= 1.0 && t < 2.0)) << t;
+    if (sb.valid) {
+      EXPECT_EQ(sa.field_B, sb.field_B);
+    }
+  }
+}
 
 TEST(BatteryModelTest, OptionsValidation) {
   EXPECT_EQ(BatteryOptions{}.Validate(), "");
