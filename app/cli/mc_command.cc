@@ -7,6 +7,8 @@
 #include <memory>
 #include <set>
 
+#include "app/cli/mc_checks.h"
+#include "app/cli/mc_slurm_command.h"
 #include "app/montecarlo/batch.h"
 #include "app/run/grader.h"
 #include "app/run/world_source.h"
@@ -28,6 +30,7 @@ struct McArguments {
   std::string progress = "auto";
   std::vector<std::string> merge_dirs;
   std::string merge_out;
+  mc::CheckOptions merge_checks;
 };
 
 // the scenario's world (of the first variant at seed0) and its ground-truth safety map, with the
@@ -64,8 +67,10 @@ std::optional<mc::SafetyBackdrop> ScenarioBackdrop(const mc::Manifest& manifest)
   return backdrop;
 }
 
-int RunMc(McArguments& args, CLI::App* merge) {
-  if (merge->parsed()) return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop);
+int RunMc(McArguments& args, CLI::App* merge, const McSlurmCommands& slurm) {
+  if (merge->parsed())
+    return mc::MergeBatches(args.merge_dirs, args.merge_out, ScenarioBackdrop, args.merge_checks);
+  if (slurm.status->parsed()) return RunMcStatus(slurm);
 
   mc::BatchOptions& batch = args.batch;
   std::string error;
@@ -109,6 +114,7 @@ int RunMc(McArguments& args, CLI::App* merge) {
       return 2;
     }
   }
+  if (slurm.submit->parsed()) return RunMcSubmit(slurm, batch);
   return mc::RunBatch(batch, ScenarioBackdrop);
 }
 
@@ -152,6 +158,7 @@ Command AddMcCommand(CLI::App& app) {
                   "auto (a bar on a terminal, lines elsewhere), bar or lines")
       ->check(CLI::IsMember({"auto", "bar", "lines"}))
       ->capture_default_str();
+  AddCheckOptions(cmd, &b.checks);
   // internal: the program run as `PROGRAM run SCENARIO --seed N --out DIR ...` (tests use a fake)
   cmd->add_option("--episode-command", b.episode_command)->group("");
 
@@ -161,8 +168,14 @@ Command AddMcCommand(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   merge->add_option("--out", args->merge_out, "output directory")->required();
+  AddCheckOptions(merge, &args->merge_checks);
+  const Command compare = AddMcCompareCommand(cmd);
 
-  return {cmd, [args, merge] { return RunMc(*args, merge); }};
+  const McSlurmCommands slurm = AddMcSlurmCommands(cmd);
+
+  return {cmd, [args, merge, compare, slurm] {
+            return compare.app->parsed() ? compare.run() : RunMc(*args, merge, slurm);
+          }};
 }
 
 }  // namespace lander::cli
