@@ -102,6 +102,9 @@ std::vector<std::pair<std::string, std::string>> RandomizedKeys(const Scenario& 
   if (r.world_seed) keys.emplace_back("world.seed", Show(s.world.spec.seed));
   if (r.start_position > 0.0) keys.emplace_back("vehicle.start.position", Exact(s.sim.start.p_W));
   if (r.start_yaw_deg > 0.0) keys.emplace_back("vehicle.start.yaw", Exact(s.sim.start.yaw));
+  if (r.mag_heading_error_deg > 0.0) {
+    keys.emplace_back("sensors.mag.heading_error_deg", Exact(s.sim.mag.heading_error_deg));
+  }
   if (r.wind_speed.enabled || r.wind_direction_deg.enabled) {
     const Eigen::Vector3d& wind = s.sim.wind.steady_W;
     keys.emplace_back("wind.speed", Exact(wind.head<2>().norm()));
@@ -115,6 +118,7 @@ std::vector<std::pair<std::string, std::string>> RandomizedKeys(const Scenario& 
   if (r.fault_time > 0.0) {
     keys.emplace_back("faults.gps_dropouts", Exact(s.sim.gps.dropouts));
     keys.emplace_back("faults.comms_losses", Exact(s.sim.link.losses));
+    keys.emplace_back("faults.mag_dropouts", Exact(s.sim.mag.dropouts));
   }
   if (r.trigger_time > 0.0 && s.planned) {
     keys.emplace_back("mission.trigger.time", Exact(s.planned->time_s));

@@ -76,6 +76,8 @@ void ApplyRandomize(Scenario& s, uint64_t seed) {
     RandomStream stream(seed, "randomize.fault_time");
     for (TimeWindow& w : s.sim.gps.dropouts) Shift(w, Symmetric(stream, r.fault_time));
     for (TimeWindow& w : s.sim.link.losses) Shift(w, Symmetric(stream, r.fault_time));
+    // after the others, so a compass dropout leaves their draws as they were
+    for (TimeWindow& w : s.sim.mag.dropouts) Shift(w, Symmetric(stream, r.fault_time));
   }
   if (r.trigger_time > 0.0 && s.planned) {
     RandomStream stream(seed, "randomize.trigger_time");

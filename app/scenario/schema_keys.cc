@@ -699,7 +699,7 @@ void DeclareScoring(Schema& s) {
   Add(s, "randomize.initial_charge", F(scenario.randomize.initial_charge), "",
       "0 <= min <= max <= 1", "battery initial charge drawn uniformly");
   Add(s, "randomize.fault_time", F(scenario.randomize.fault_time), "s", ">= 0",
-      "each gps dropout / link loss window shifted uniformly in [-v, v] (kept >= 0)");
+      "each gps / compass dropout and link loss window shifted uniformly in [-v, v] (kept >= 0)");
   Add(s, "randomize.trigger_time", F(scenario.randomize.trigger_time), "s", ">= 0",
       "the planned trigger time shifted uniformly in [-v, v] (kept >= 0)");
   Add(s, "randomize.mag_heading_error_deg", F(scenario.randomize.mag_heading_error_deg), "deg",

@@ -14,7 +14,7 @@ namespace {
 const std::string kText =
     "world:\n  preset: collapsed_block\n  seed: 7\n"
     "wind:\n  speed: 3\n  direction_deg: 90\n"
-    "faults:\n  gps_dropouts: [[30, 40]]\n  comms_losses: [[50, 60]]\n"
+    "faults:\n  gps_dropouts: [[30, 40]]\n  comms_losses: [[50, 60]]\n  mag_dropouts: [[20, 25]]\n"
     "mission:\n  trigger: {kind: planned, time: 60}\n"
     "randomize:\n"
     "  world_seed: true\n"
@@ -45,7 +45,8 @@ std::vector<double> Drawn(const Scenario& s) {
           s.sim.battery.initial_state_of_charge,
           s.sim.gps.dropouts[0].start,
           s.sim.link.losses[0].start,
-          s.planned->time_s};
+          s.planned->time_s,
+          s.sim.mag.dropouts[0].start};
 }
 
 TEST(ScenarioRandomize, WithoutASeedNothingIsDrawn) {
@@ -86,6 +87,8 @@ TEST(ScenarioRandomize, DrawsStayInTheirRanges) {
     EXPECT_LE(s.sim.battery.initial_state_of_charge, 0.6);
     EXPECT_LE(std::abs(s.sim.gps.dropouts[0].start - 30.0), 5.0);
     EXPECT_DOUBLE_EQ(s.sim.gps.dropouts[0].end - s.sim.gps.dropouts[0].start, 10.0);
+    EXPECT_LE(std::abs(s.sim.mag.dropouts[0].start - 20.0), 5.0);
+    EXPECT_DOUBLE_EQ(s.sim.mag.dropouts[0].end - s.sim.mag.dropouts[0].start, 5.0);
     EXPECT_LE(std::abs(s.planned->time_s - 60.0), 8.0);
   }
 }
