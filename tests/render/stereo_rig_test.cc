@@ -147,9 +147,24 @@ TEST(StereoRig, SameSeedSameBytesOtherSeedOtherNoise) {
     EXPECT_TRUE(SameBytes(fa.left, fb.left));
     EXPECT_TRUE(SameBytes(fa.right, fb.right));
     EXPECT_TRUE(SameBytes(fa.depth, fb.depth));
-    EXPECT_TRUE(SameBytes(fa.left, fc.left));
+    EXPECT_FALSE(SameBytes(fa.left, fc.left));  // the image noise is seeded too
     EXPECT_FALSE(SameBytes(fa.depth, fc.depth));
   }
+}
+
+// without image noise the views are the render alone, whatever the seed; the depth noise still
+// draws from the seed
+TEST(StereoRig, WithoutImageNoiseTheViewsDoNotDependOnTheSeed) {
+  TestScene scene = MakeScene(sim::FlatWorld());
+  scene.PlaceLeftCamera(Eigen::Vector3d(0.5, 0.5, 6.0), 0.2);
+  StereoRigOptions options = Mode(DepthMode::kGroundTruthNoise);
+  options.image_noise.enabled = false;
+  StereoRig a(scene.model.get(), scene.camera, options, 42);
+  StereoRig c(scene.model.get(), scene.camera, options, 43);
+  const msgs::StereoFrame fa = a.Render(scene.data.get(), 0).frame;
+  const msgs::StereoFrame fc = c.Render(scene.data.get(), 0).frame;
+  EXPECT_TRUE(SameBytes(fa.left, fc.left));
+  EXPECT_FALSE(SameBytes(fa.depth, fc.depth));
 }
 
 TEST(StereoRig, FramesDoNotShareImageMemory) {
