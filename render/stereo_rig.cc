@@ -55,7 +55,8 @@ StereoRig::StereoRig(const mjModel* model, const sim::StereoCameraOptions& camer
       renderer_(CheckedModel(model, camera), camera.width, camera.height, options.render),
       left_camera_(renderer_.CameraId(sim::mjcf_names::kStereoLeft)),
       right_camera_(renderer_.CameraId(sim::mjcf_names::kStereoRight)),
-      intrinsics_(msgs::CameraIntrinsics::FromFovy(camera.width, camera.height, model->cam_fovy[left_camera_])),
+      intrinsics_(msgs::CameraIntrinsics::FromFovy(camera.width, camera.height,
+                                                   model->cam_fovy[left_camera_])),
       matcher_(options.matcher),
       noise_stream_(seed, "render.depth_noise") {
   namespace n = sim::mjcf_names;

@@ -110,8 +110,9 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
     for (int k = 0; k < slabs; ++k) {
       const bool is_top = (k == slabs - 1);
       const bool flat = is_top && Chance(rng, spec.flat_slab_fraction);
-      const double tilt =
-          (flat ? spec.slab_tilt_min_deg : Between(rng, spec.slab_tilt_min_deg, spec.slab_tilt_max_deg)) * kDeg;
+      const double tilt = (flat ? spec.slab_tilt_min_deg
+                                : Between(rng, spec.slab_tilt_min_deg, spec.slab_tilt_max_deg)) *
+                          kDeg;
       const Eigen::Vector2d half =
           inner.cwiseProduct(Eigen::Vector2d(Between(rng, 0.8, 1.0), Between(rng, 0.8, 1.0)));
       const Eigen::Vector2d offset =

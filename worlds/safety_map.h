@@ -11,7 +11,7 @@ namespace lander::worlds {
 // has a gentle slope, the surface stays close to it, and nothing stands above it
 struct SafetyOptions {
   double footprint_radius = 0.5;  // m, the vehicle's footprint (rotor tips) around the spot
-  double max_slope_deg = 15.0;        // deg, of the fitted plane (the paper's theta_th)
+  double max_slope_deg = 15.0;    // deg, of the fitted plane (the paper's theta_th)
   double max_roughness = 0.05;    // m, largest |residual| of the surface from the plane
   double max_protrusion = 0.05;   // m, largest height of anything above the plane
 

@@ -77,11 +77,13 @@ std::string WorldSpec::Validate() const {
   if (!IsPositive(slab_thickness) || slab_thickness > 2.0) {
     return FieldError("slab_thickness", slab_thickness, "must be in (0, 2]");
   }
-  if (std::string e = Range("slab_tilt_min_deg", slab_tilt_min_deg, "slab_tilt_max_deg", slab_tilt_max_deg, 0.0);
+  if (std::string e = Range("slab_tilt_min_deg", slab_tilt_min_deg, "slab_tilt_max_deg",
+                            slab_tilt_max_deg, 0.0);
       !e.empty()) {
     return e;
   }
-  if (slab_tilt_max_deg > 80.0) return FieldError("slab_tilt_max_deg", slab_tilt_max_deg, "must be <= 80 deg");
+  if (slab_tilt_max_deg > 80.0)
+    return FieldError("slab_tilt_max_deg", slab_tilt_max_deg, "must be <= 80 deg");
   if (std::string e = Fraction("flat_slab_fraction", flat_slab_fraction); !e.empty()) return e;
   if (!IsPositive(wall_height_max) || wall_height_max > 30.0) {
     return FieldError("wall_height_max", wall_height_max, "must be in (0, 30]");

@@ -28,8 +28,8 @@ struct WorldSpec {
   double building_size_max = 14.0;  // m
   int slab_count_max = 3;           // pancaked slabs per building (1..slab_count_max)
   double slab_thickness = 0.25;     // m
-  double slab_tilt_min_deg = 0.0;       // deg, slab tilt range: flat slabs are the real landing sites
-  double slab_tilt_max_deg = 35.0;      // deg
+  double slab_tilt_min_deg = 0.0;   // deg, slab tilt range: flat slabs are the real landing sites
+  double slab_tilt_max_deg = 35.0;  // deg
   double flat_slab_fraction = 0.4;  // share of top slabs that lie flat (tilt_min)
   double wall_height_max = 4.0;     // m, tallest standing wall remain
   double wall_thickness = 0.3;      // m

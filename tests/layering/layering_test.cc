@@ -107,8 +107,8 @@ TEST(Layering, ReadsTheWholeTree) {
   // hundreds of files with thousands of includes: reading nothing must never pass as "no leaks"
   ASSERT_GT(tree.files, 200) << "found almost no sources under " << kRoot;
   ASSERT_GT(tree.includes.size(), 1000u);
-  for (const std::string folder : {"core", "autonomy/msgs", "autonomy", "sim", "worlds", "render",
-                                   "app"}) {
+  for (const std::string folder :
+       {"core", "autonomy/msgs", "autonomy", "sim", "worlds", "render", "app"}) {
     EXPECT_FALSE(SourcesUnder(folder).empty()) << folder << "/ has no sources";
   }
 }

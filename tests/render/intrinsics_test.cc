@@ -69,7 +69,8 @@ class Intrinsics : public ::testing::Test {
         scene_.data.get(), renderer.CameraId(sim::mjcf_names::kStereoLeft), nullptr, &depth_);
     ASSERT_TRUE(r.ok()) << r.message;
 
-    k_ = msgs::CameraIntrinsics::FromFovy(scene_.camera.width, scene_.camera.height, scene_.camera.fovy_deg);
+    k_ = msgs::CameraIntrinsics::FromFovy(scene_.camera.width, scene_.camera.height,
+                                          scene_.camera.fovy_deg);
     const Eigen::Isometry3d T_W_C = scene_.SiteInWorld(sim::mjcf_names::kStereoLeft);
     // box-frame corners (+x+y, -x+y, -x-y, +x-y): with the vehicle at yaw 0, x_C = -y_W and
     // y_C = -x_W, so they land top-left, bottom-left, bottom-right, top-right in the image
