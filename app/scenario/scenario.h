@@ -112,7 +112,7 @@ struct Randomize {
   UniformRange initial_charge;      // 0..1, battery state of charge at start
   // s, every gps dropout, compass dropout and link loss window shifted in [-v, v]
   double fault_time = 0.0;
-  double trigger_time = 0.0;        // s, the planned trigger time shifted in [-v, v]
+  double trigger_time = 0.0;  // s, the planned trigger time shifted in [-v, v]
   // deg, the compass's constant heading error: uniform in [-v, v], added to the file's
   double mag_heading_error_deg = 0.0;
 
