@@ -14,7 +14,7 @@ namespace {
 const std::string kText =
     "world:\n  preset: collapsed_block\n  seed: 7\n"
     "wind:\n  speed: 3\n  direction_deg: 90\n"
-    "faults:\n  gps_dropouts: [[30, 40]]\n  comms_losses: [[50, 60]]\n"
+    "faults:\n  gps_dropouts: [[30, 40]]\n  comms_losses: [[50, 60]]\n  mag_dropouts: [[20, 25]]\n"
     "mission:\n  trigger: {kind: planned, time: 60}\n"
     "randomize:\n"
     "  world_seed: true\n"
@@ -23,7 +23,8 @@ const std::string kText =
     "  wind_speed: [2, 6]\n"
     "  initial_charge: [0.4, 0.6]\n"
     "  fault_time: 5\n"
-    "  trigger_time: 8\n";
+    "  trigger_time: 8\n"
+    "  mag_heading_error_deg: 4\n";
 
 Scenario Load(std::optional<uint64_t> seed, const std::string& text = kText) {
   const LoadResult result = LoadScenarioText(text, "r.yaml", {}, seed);
@@ -38,13 +39,14 @@ std::vector<double> Drawn(const Scenario& s) {
           s.sim.start.p_W.x(),
           s.sim.start.p_W.y(),
           s.sim.start.yaw,
-          s.onboard.estimation.initial_yaw,
+          s.sim.mag.heading_error_deg,
           s.sim.wind.steady_W.x(),
           s.sim.wind.steady_W.y(),
           s.sim.battery.initial_state_of_charge,
           s.sim.gps.dropouts[0].start,
           s.sim.link.losses[0].start,
-          s.planned->time_s};
+          s.planned->time_s,
+          s.sim.mag.dropouts[0].start};
 }
 
 TEST(ScenarioRandomize, WithoutASeedNothingIsDrawn) {
@@ -74,7 +76,8 @@ TEST(ScenarioRandomize, DrawsStayInTheirRanges) {
     EXPECT_LE(std::abs(s.sim.start.p_W.x()), 1.0);
     EXPECT_LE(std::abs(s.sim.start.p_W.y()), 1.0);
     EXPECT_LE(std::abs(s.sim.start.yaw), M_PI / 2 + 1e-12);
-    EXPECT_DOUBLE_EQ(s.sim.start.yaw, s.onboard.estimation.initial_yaw);
+    // the compass's error, not the start heading, is what the vehicle starts with
+    EXPECT_LE(std::abs(s.sim.mag.heading_error_deg), 4.0);
     const double speed = s.sim.wind.steady_W.head<2>().norm();
     EXPECT_GE(speed, 2.0);
     EXPECT_LE(speed, 6.0);
@@ -84,6 +87,8 @@ TEST(ScenarioRandomize, DrawsStayInTheirRanges) {
     EXPECT_LE(s.sim.battery.initial_state_of_charge, 0.6);
     EXPECT_LE(std::abs(s.sim.gps.dropouts[0].start - 30.0), 5.0);
     EXPECT_DOUBLE_EQ(s.sim.gps.dropouts[0].end - s.sim.gps.dropouts[0].start, 10.0);
+    EXPECT_LE(std::abs(s.sim.mag.dropouts[0].start - 20.0), 5.0);
+    EXPECT_DOUBLE_EQ(s.sim.mag.dropouts[0].end - s.sim.mag.dropouts[0].start, 5.0);
     EXPECT_LE(std::abs(s.planned->time_s - 60.0), 8.0);
   }
 }
