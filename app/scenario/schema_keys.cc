@@ -518,6 +518,11 @@ void DeclareDetector(Schema& s) {
       ">= canny_low_step", "depth step that starts an edge");
   Add(s, p + "steep_pixels_are_edges", F(scenario.onboard.perception.paper.steep_pixels_are_edges),
       "", "", "steeper than max_slope_deg counts as an edge for flatness");
+  Add(s, p + "flatness_full_clearance",
+      F(scenario.onboard.perception.paper.flatness_full_clearance), "footprint radii",
+      "0 or [1, 100]",
+      "J_FL is capped at this clearance from every edge before its per-frame normalisation, so "
+      "open street in view does not push a pile's clear slabs below the threshold; 0: eq. 3");
   Add(s, p + "max_slope_deg", F(scenario.onboard.perception.paper.max_slope_deg), "deg", "(0, 90)",
       "theta_th");
   Add(s, p + "reject_steeper", F(scenario.onboard.perception.paper.reject_steeper), "", "",

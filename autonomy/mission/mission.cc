@@ -386,19 +386,19 @@ double Mission::StructureGround(const MissionInput& in) const {
       z = site.p_W.z();
     }
   }
-  return std::isfinite(z) ? z : launch_W_.z();
+  return std::isfinite(z) ? z : launch_W_->z();
 }
 
 MissionCommand Mission::StartStructureSurvey(const MissionInput& in) {
   structure_survey_pending_ = false;
   structure_survey_active_ = true;
-  const double z = launch_W_.z() + options_.survey_altitude;
+  const double z = launch_W_->z() + options_.survey_altitude;
   const double half = std::max(1.0, *structure_radius_ - options_.structure_survey_margin);
   const Eigen::Vector2d c = planned_point_W_.head<2>();
   const std::vector<Eigen::Vector3d> corners =
       LawnMowerCorners(c - Eigen::Vector2d(half, half), c + Eigen::Vector2d(half, half), z,
                        options_.lane_spacing);
-  const Eigen::Vector3d p = in.estimate.p_W.allFinite() ? in.estimate.p_W : launch_W_;
+  const Eigen::Vector3d p = in.estimate.p_W.allFinite() ? in.estimate.p_W : *launch_W_;
   survey_legs_.clear();
   survey_legs_.push_back({Eigen::Vector3d(p.x(), p.y(), std::max(z, p.z())), options_.climb_speed});
   survey_legs_.push_back({corners.front(), options_.transit_speed});

@@ -39,15 +39,14 @@ int ExtractDenseSites(const DenseSiteInputs& in, CellTable& cells, cv::Mat& cand
       const float border = std::min(border_v, static_cast<float>(std::min(u + 1, cols - u)));
       const bool in_view = border >= radius;
       const bool geometry_ok = c[u] >= in.min_cos_tilt && fl[u] >= radius;
+      const bool judged = in_view && j[u] == j[u];
       const bool ok = j[u] > threshold && geometry_ok && in_view;
       mask[u] = ok ? 255 : 0;
       if (verdict) {
-        const PixelVerdict judged = ok                                ? PixelVerdict::kSafe
-                                    : in_view && !geometry_ok && j[u] == j[u]
-                                        ? PixelVerdict::kUnsafe
-                                        : PixelVerdict::kUnjudged;
-        verdict[u] = static_cast<uint8_t>(judged);
-        if (ok) score[u] = j[u];
+        verdict[u] = static_cast<uint8_t>(!judged       ? PixelVerdict::kUnjudged
+                                          : geometry_ok ? PixelVerdict::kSafe
+                                                        : PixelVerdict::kUnsafe);
+        if (judged && geometry_ok) score[u] = j[u];
       }
       if (!ok) continue;
       ++candidates;

@@ -31,10 +31,12 @@ struct DenseSiteInputs {
 // inside the image (the distance to the first pixel outside the frame, where nothing is known).
 // candidates are then thinned to the one nearest each world cell's centre. writes
 // candidate_mask (CV_8U) and returns the number of candidate pixels. with verdicts, each pixel's
-// verdict too: safe for a candidate (its score J), unsafe where the footprint fits the view but
-// an edge lies within it or the pixel is steeper than theta_th (when rejected), unjudged where
-// only the score fell short: J weighs in the energy to fly there and is normalised per frame, so
-// a lower J says "less preferred from here", not "unsafe"
+// verdict too, on the geometry alone wherever the footprint fits the view: safe (with its J)
+// where no edge lies within the footprint and the pixel is not steeper than theta_th (when
+// rejected), unsafe otherwise; unjudged outside the view or without depth. J decides where a new
+// site is made, never whether a known one is safe: it weighs in the energy to fly there and is
+// normalised per frame, so a site below the threshold in a frame that also sees open street is
+// "less preferred from here", not "unsafe"
 int ExtractDenseSites(const DenseSiteInputs& in, CellTable& cells, cv::Mat& candidate_mask,
                       std::vector<DenseSite>& sites, PixelVerdicts* verdicts = nullptr);
 

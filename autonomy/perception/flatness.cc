@@ -46,6 +46,16 @@ FlatnessStats ComputeFlatness(const cv::Mat& depth, const cv::Mat& valid, const 
   cv::distanceTransform(free_space, j_fl, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   const double diagonal = std::hypot(depth.rows, depth.cols);
   cv::min(j_fl, diagonal, j_fl);
+  if (options.full_clearance > 0.0) {
+    const float full = static_cast<float>(options.full_clearance);
+    for (int v = 0; v < depth.rows; ++v) {
+      const float* d = depth.ptr<float>(v);
+      float* f = j_fl.ptr<float>(v);
+      for (int u = 0; u < depth.cols; ++u) {
+        if (d[u] > 0.0f) f[u] = std::min(f[u], full / d[u]);  // NaN depth: left as it is
+      }
+    }
+  }
 
   double lo = 0.0, hi = 0.0;
   cv::minMaxLoc(j_fl, &lo, &hi, nullptr, nullptr, valid);

@@ -15,6 +15,9 @@ struct FlatnessOptions {
   float min_cos_tilt = -2.0f;
   // when set (CV_8U), its non-zero pixels are edges too (noisy depth: RoughEdges)
   const cv::Mat* extra_edges = nullptr;
+  // px * m: when > 0, J_FL is capped at full_clearance / D px at each pixel, i.e. at a fixed
+  // clearance in metres, before it is normalised. 0: eq. 3 uncapped
+  double full_clearance = 0.0;
 };
 
 struct FlatnessStats {
@@ -41,7 +44,10 @@ struct FlatnessStats {
 // site keeps its footprint clear of holes too. With options.cos_tilt, pixels steeper than the
 // slope limit count as edges as well: the near side of an obstacle seen obliquely is a steep ramp
 // in depth, not a step, and Canny may find no edge at its foot. Distances are capped at the image
-// diagonal (a frame without any edge would otherwise get OpenCV's "infinity").
+// diagonal (a frame without any edge would otherwise get OpenCV's "infinity"). With
+// options.full_clearance, a pixel farther from every edge than that clearance scores as one just
+// that far: eq. 3's distance is normalised per frame, so without a cap a frame that sees open
+// street pushes every slab of a pile below the threshold, however clear of edges its centre is.
 FlatnessStats ComputeFlatness(const cv::Mat& depth, const cv::Mat& valid, const DepthStats& range,
                               const FlatnessOptions& options, cv::Mat& quantised, cv::Mat& edges,
                               cv::Mat& free_space, cv::Mat& j_fl);

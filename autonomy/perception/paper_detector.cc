@@ -56,7 +56,7 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
   const Elapsed steepness_time = steep_watch.Lap();
 
   // eq. 2-3
-  const FlatnessOptions flat = FlatnessSettings(geometry);
+  const FlatnessOptions flat = FlatnessSettings(input, geometry);
   watch.Lap();
   const FlatnessStats flatness = ComputeFlatness(*geometry.depth, *geometry.valid, range, flat,
                                                  quantised_, edges_, free_space_, j_fl_);
@@ -150,8 +150,11 @@ size_t PaperDetector::SteepnessBytes(const Geometry& geometry) const {
 }
 
 // eq. 2-3's edges: the depth steps, and the steep pixels and rough patches when asked or found
-FlatnessOptions PaperDetector::FlatnessSettings(const Geometry& geometry) const {
+FlatnessOptions PaperDetector::FlatnessSettings(const FrameInput& input,
+                                                const Geometry& geometry) const {
   FlatnessOptions flat;
+  flat.full_clearance = options_.flatness_full_clearance * input.footprint_radius *
+                        std::max(input.intrinsics.fx, input.intrinsics.fy);
   flat.canny_low_step = options_.canny_low_step;
   flat.canny_high_step = options_.canny_high_step;
   flat.quantisation_min_step = options_.quantisation_min_step;

@@ -47,7 +47,7 @@ class PaperDetector final : public Detector {
   Geometry ChooseGeometry(const FrameInput& input, FrameResult& result);
   void ComputeWorldSteepness(const FrameInput& input, const Geometry& geometry);
   size_t SteepnessBytes(const Geometry& geometry) const;
-  FlatnessOptions FlatnessSettings(const Geometry& geometry) const;
+  FlatnessOptions FlatnessSettings(const FrameInput& input, const Geometry& geometry) const;
   Normalisation ComputeFinalMap(const DepthStats& range, const FlatnessStats& flatness,
                                 const EnergyStats& energy);
   int DetectDenseSites(const FrameInput& input, const Geometry& geometry,

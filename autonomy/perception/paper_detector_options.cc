@@ -29,6 +29,11 @@ std::string PaperDetectorOptions::Validate() const {
         "weight_energy)",
         sum, "must sum to 1");
   if (!IsInUnitInterval(threshold)) return FieldError("threshold", threshold, "must be in [0, 1]");
+  if (!(flatness_full_clearance == 0.0 ||
+        (flatness_full_clearance >= 1.0 && flatness_full_clearance <= 100.0))) {
+    return FieldError("flatness_full_clearance", flatness_full_clearance,
+                      "must be 0 (uncapped) or in [1, 100] footprint radii");
+  }
   if (!IsPositive(canny_low_step))
     return FieldError("canny_low_step", canny_low_step, "must be > 0");
   if (!(IsPositive(canny_high_step) && canny_high_step >= canny_low_step))

@@ -26,6 +26,11 @@ struct PaperDetectorOptions {
   // seen obliquely is a steep ramp in depth, where Canny may find no edge, and without this a
   // footprint could reach over its foot. false is eq. 3 exactly
   bool steep_pixels_are_edges = true;
+  // footprint radii: a pixel this far or farther from every edge scores full flatness. eq. 3's
+  // J_FL is a distance in pixels normalised per frame, so on a frame that also sees open street
+  // the best slab of a pile scores low however clear its centre is, and a designated pile never
+  // gets a site; capped, a clearance that is enough is enough everywhere. 0 is eq. 3 exactly
+  double flatness_full_clearance = 3.0;  // >= 1 or 0
 
   // steepness (eq. 4-5)
   double max_slope_deg = 15.0;  // deg, theta_th: the steepest slope the vehicle perches on

@@ -14,12 +14,12 @@ struct Flat {
   cv::Mat edges, j_fl;
 };
 
-Flat RunFlatness(const cv::Mat& depth_in) {
+Flat RunFlatness(const cv::Mat& depth_in, const FlatnessOptions& options = {}) {
   cv::Mat depth, valid, j_de, quantised, free_space;
   Flat f;
   const DepthStats range = ComputeDepthAccuracy(depth_in, 0.05, 20.0, depth, valid, j_de);
-  f.stats = ComputeFlatness(depth, valid, range, FlatnessOptions{}, quantised, f.edges, free_space,
-                            f.j_fl);
+  f.stats =
+      ComputeFlatness(depth, valid, range, options, quantised, f.edges, free_space, f.j_fl);
   return f;
 }
 
@@ -68,6 +68,19 @@ TEST(Flatness, InvalidPixelsAreEdgesAndAFrameWithoutEdgesIsCapped) {
   const Flat hole = RunFlatness(d);
   EXPECT_FLOAT_EQ(hole.j_fl.at<float>(60, 80), 0.0f);
   EXPECT_NEAR(hole.j_fl.at<float>(60, 90), 10.0f, 1e-3);
+}
+
+// the cap is a clearance in metres: at 10 m depth, full_clearance 200 px m is 20 px; nearer an
+// edge eq. 2's distance stands, and the frame's range ends at the cap
+TEST(Flatness, TheFullClearanceCapsTheDistanceAtAClearanceInMetres) {
+  FlatnessOptions options;
+  options.full_clearance = 200.0;
+  const Flat f = RunFlatness(Ramp(0.0, 0.10, 80), options);
+  EXPECT_NEAR(f.j_fl.at<float>(60, 70), 10.0f, 1.0f);  // 10 px from the step: as eq. 2
+  EXPECT_FLOAT_EQ(f.j_fl.at<float>(60, 20), 20.0f);    // 60 px from it: the cap
+  EXPECT_FLOAT_EQ(f.stats.max, 20.0f);
+  // the far side of the step is 0.1 m deeper, so its cap is a little shorter in px
+  EXPECT_NEAR(f.j_fl.at<float>(60, 140), 200.0 / 10.1, 1e-4);
 }
 
 }  // namespace

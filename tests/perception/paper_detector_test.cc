@@ -137,6 +137,53 @@ TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
     EXPECT_GE(DistanceToBox(s.p_W, box), kFootprint - pixel_m) << "site " << s.id;
 }
 
+// a 3 m square slab 2 m high in open ground, seen from 12 m: its centre is 1.5 m (3 footprint
+// radii) from its edges, the open ground far more. eq. 3 normalised over the frame scores the
+// slab's centre low against the open ground, and no pixel of the slab is a candidate; with the
+// flatness capped at 3 footprint radii (the default) the slab holds candidates, all a footprint
+// from its edges. either way the verdict on the slab's centre is safe
+TEST(PaperDetector, CappedFlatnessLetsAClearSlabScoreBesideOpenGround) {
+  const auto k = msgs::CameraIntrinsics::FromFovy(640, 480, 60.0);
+  const Box slab{{1.0, 0.0, 0.0}, {4.0, 3.0, 2.0}};
+  const Eigen::Isometry3d T_W_C = LookingDown({-3, 0, 12});
+  const FrameInput in = Frame({{Plane{}}, {slab}, {}}, k, T_W_C);
+  const double pixel_m = 10.0 / k.fx;
+  const auto on_slab = [&](const FrameResult& r) {
+    int n = 0;
+    for (int v = 0; v < k.height; ++v)
+      for (int u = 0; u < k.width; ++u) {
+        if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
+        const Eigen::Vector3d p =
+            test_support::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
+        if (p.z() < 1.99) continue;
+        ++n;
+        const double clearance = std::min(std::min(p.x() - slab.min.x(), slab.max.x() - p.x()),
+                                          std::min(p.y() - slab.min.y(), slab.max.y() - p.y()));
+        EXPECT_GE(clearance, kFootprint - pixel_m) << u << "," << v;
+      }
+    return n;
+  };
+  PaperDetectorOptions eq3 = WithLayers();
+  eq3.flatness_full_clearance = 0.0;
+  const FrameResult uncapped = PaperDetector(eq3).Detect(in);
+  ASSERT_EQ(uncapped.status, FrameStatus::kOk) << uncapped.message;
+  EXPECT_GT(uncapped.candidate_pixels, 0);  // the open ground holds sites
+  EXPECT_EQ(on_slab(uncapped), 0);
+  // the verdict that the evidence over frames counts is the geometry's, not the score's: the
+  // slab's centre is safe though not a candidate, the ground beside its foot unsafe
+  const auto verdict = [&](const Eigen::Vector3d& p_W) {
+    const Eigen::Vector3d p_C = T_W_C.inverse() * p_W;
+    const int u = static_cast<int>(std::lround(k.fx * p_C.x() / p_C.z() + k.cx));
+    const int v = static_cast<int>(std::lround(k.fy * p_C.y() / p_C.z() + k.cy));
+    return static_cast<PixelVerdict>(uncapped.verdicts.verdict.at<uint8_t>(v, u));
+  };
+  EXPECT_EQ(verdict({2.5, 1.5, 2.0}), PixelVerdict::kSafe);
+  EXPECT_EQ(verdict({0.8, 1.5, 0.0}), PixelVerdict::kUnsafe);
+  const FrameResult capped = PaperDetector(WithLayers()).Detect(in);
+  ASSERT_EQ(capped.status, FrameStatus::kOk) << capped.message;
+  EXPECT_GT(on_slab(capped), 100);
+}
+
 TEST(PaperDetector, NanHolesNeverBecomeSitesAndKeepAFootprintAway) {
   const auto k = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
   FrameInput in = Frame({{Plane{}}, {}, {}}, k, LookingDown({0, 0, 10}));

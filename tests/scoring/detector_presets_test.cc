@@ -184,8 +184,12 @@ TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
     ASSERT_EQ(r.px4.status, ScoringStatus::kOk) << r.px4.message;
     EXPECT_EQ(r.frames, static_cast<int>(PresetSurvey().size()));
     EXPECT_GT(r.seen_fraction, 0.7) << name;  // 47.6 x 39.4 m of the 52 x 42 m grid, less shade
-    for (const DetectionScore* s : {&r.paper, &r.px4}) {
-      // every preset has open safe ground, and each detector finds some of it
+    // every preset has open safe ground, and each detector finds some of it in single frames.
+    // over frames only the paper's: the PX4 planner judges only the patches within 3.5 m of the
+    // vehicle (a 10 m grid less the 1.5 m patch radius) and its cells need a few frames of
+    // hysteresis, so with frames 3 m apart a spot never gets min_views views; in flight (frames
+    // 0.25 m apart at 2 Hz and 0.5 m/s) it gets dozens
+    for (const DetectionScore* s : {&r.paper_single, &r.px4_single, &r.paper}) {
       EXPECT_GE(s->evaluation.safe_regions, 1) << name;
       EXPECT_GE(s->evaluation.regions_with_site, 1) << name;
     }

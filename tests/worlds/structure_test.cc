@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <map>
+#include <regex>
 #include <set>
+#include <string>
 
 #include "worlds/generator.h"
 #include "worlds/world_spec.h"
@@ -93,8 +95,23 @@ TEST(GeneratedStructures, TheCollapsedBlockRecordsEveryKindItPlaces) {
     EXPECT_TRUE(s.Contains(s.centre)) << s.name;
     EXPECT_GT(s.top_height, s.ground_height) << s.name;
   }
-  // the buildings the spec asks for, and the clutter (free piles: 0.25 per 100 m^2 of 3600)
-  EXPECT_EQ(kinds[StructureKind::kBuilding], spec.building_count);
+  // every building that stands in the scene is recorded, and no other: the generator places at
+  // most the spec's count (fewer when the area is full; seed 3 fits 5 of 6)
+  std::set<std::string> built;
+  const std::regex building_geom(R"(name="(bldg[0-9]+)_)");
+  for (auto it = std::sregex_iterator(world.mjcf.worldbody.begin(), world.mjcf.worldbody.end(),
+                                      building_geom);
+       it != std::sregex_iterator(); ++it) {
+    built.insert((*it)[1].str());
+  }
+  std::set<std::string> recorded;
+  for (const Structure& s : world.structures) {
+    if (s.kind == StructureKind::kBuilding) recorded.insert(s.name);
+  }
+  EXPECT_EQ(recorded, built);
+  EXPECT_GE(kinds[StructureKind::kBuilding], 1);
+  EXPECT_LE(kinds[StructureKind::kBuilding], spec.building_count);
+  // the clutter (free piles: 0.25 per 100 m^2 of 3600)
   EXPECT_EQ(kinds[StructureKind::kCar], spec.car_count);
   EXPECT_EQ(kinds[StructureKind::kPole], spec.pole_count);
   EXPECT_GT(kinds[StructureKind::kTree], 0);
