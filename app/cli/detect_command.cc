@@ -185,6 +185,9 @@ int RunDetect(const DetectArguments& args) {
   options.detector = *perception::ParseDetectorKind(args.detector);
   options.paper.keep_layers = true;
   options.px4.keep_layers = true;
+  // one image: the paper's single-frame list (the evidence over frames needs min_views views)
+  options.sites.min_views = 1;
+  options.sites.withdraw_unsafe = false;
   perception::SitePipeline pipeline(options);
   const perception::PipelineResult result = pipeline.Process(in);
   if (result.frame.status == perception::FrameStatus::kInvalidInput ||
@@ -242,7 +245,8 @@ Command AddDetectCommand(CLI::App& app) {
       "detect",
       "run the landing-site detector on one depth image (16-bit PNG in mm, 32-bit float TIFF or "
       "EXR in m); writes the costmaps and decision map as colour PNGs, DIR/sites.png and "
-      "DIR/sites.json, and prints the per-stage timing");
+      "DIR/sites.json (the single-frame site list: one image cannot give detector.min_views views), "
+      "and prints the per-stage timing");
   detect
       ->add_option("--depth", args->depth,
                    "depth image: 16-bit PNG (mm) or 32-bit float TIFF/EXR (m)")

@@ -176,8 +176,11 @@ TEST(LandingPlanner, NoPathCasesGiveTheirStatus) {
 
   const LandingPlan in_wall = PlanLanding(tree, At({10, 0, 5}), {20, 0, 0}, options);
   EXPECT_EQ(in_wall.status, LandingPlanStatus::kStartInvalid) << in_wall.message;
+  // above the slab the hover points are free, but every descent from them meets the slab: the
+  // descent start adapts to the site (DescentStart) and finds no height that clears it
   const LandingPlan under_slab = PlanLanding(tree, start, {25, 0, 0}, options);
-  EXPECT_EQ(under_slab.status, LandingPlanStatus::kGoalInvalid) << under_slab.message;
+  EXPECT_EQ(under_slab.status, LandingPlanStatus::kDescentBlocked) << under_slab.message;
+  EXPECT_NE(under_slab.message.find(", 2.75) m"), std::string::npos) << under_slab.message;
   ASSERT_LT(0.5, options.collision.DescentClearanceRadius());
   const LandingPlan beside_post = PlanLanding(tree, start, {-6.0, 3.25, 0}, options);
   EXPECT_EQ(beside_post.status, LandingPlanStatus::kDescentBlocked) << beside_post.message;
