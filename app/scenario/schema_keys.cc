@@ -676,6 +676,10 @@ void DeclareMission(Schema& s) {
       "plans tried before giving up on sites");
   Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
       "sites this close to one whose plan failed are not tried (0: only that site)");
+  Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg",
+      "(0, 90]",
+      "a site steeper than this (its cluster's mean normal) is never chosen: the vehicle would "
+      "rest tilted that much, whatever the detector's theta_th lets through");
   Add(s, m + "structure.survey_margin", F(scenario.onboard.mission.structure_survey_margin), "m",
       ">= 0",
       "a designated structure's survey: its lanes this far inside the designated circle");

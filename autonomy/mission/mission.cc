@@ -313,13 +313,15 @@ bool Mission::CheckSignals(const MissionInput& in) {
 }
 
 std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
-  // not again: the sites tried, and those near a failed one
+  // not again: the sites tried, and those near a failed one; never: those too steep
   std::set<int> excluded = tried_;
   const double r2 = options_.failed_site_radius * options_.failed_site_radius;
   for (const perception::LandingSite& site : in.sites) {
     for (const Eigen::Vector3d& failed : failed_W_) {
       if ((site.p_W - failed).squaredNorm() <= r2) excluded.insert(site.id);
     }
+    // steeper than the vehicle rests on, though the detector's theta_th let it through
+    if (site.slope_deg > options_.max_site_slope_deg) excluded.insert(site.id);
   }
   switch (trigger_) {
     case LandingTrigger::kPlanned: {

@@ -66,6 +66,9 @@ std::string MissionOptions::Validate() const {
   if (!IsPositive(structure_height_band)) {
     return FieldError("structure_height_band", structure_height_band, "must be > 0 m");
   }
+  if (!(max_site_slope_deg > 0.0 && max_site_slope_deg <= 90.0)) {
+    return FieldError("max_site_slope_deg", max_site_slope_deg, "must be in (0, 90] deg");
+  }
   if (!IsPositive(structure_ground_ring)) {
     return FieldError("structure_ground_ring", structure_ground_ring, "must be > 0 m");
   }

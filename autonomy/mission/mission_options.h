@@ -49,6 +49,12 @@ struct MissionOptions {
   // attempt goes somewhere else. 0: only the failed site itself
   double failed_site_radius = 2.0;
   EnergyModelOptions energy;  // the low-battery ranking
+  // deg: the steepest site the vehicle lands on (its slope: the cluster's mean normal). the
+  // detector's theta_th (the paper's 15 deg) bounds what a footprint may be, not what the landing
+  // gear stands on: a vehicle on a 12 deg slab rests tilted 12 deg, past the 10 deg at which it
+  // counts as tipped (success.max_tilt_deg). 8: 2 deg under that for the slope estimate's error and
+  // the feet settling on an uneven top
+  double max_site_slope_deg = 8.0;  // (0, 90]
 
   // a designated structure (OperatorCommand::kLandOnStructure): the vehicle flies a lawn mower
   // over the designated circle at the survey altitude, its lanes this far inside the circle's

@@ -165,6 +165,23 @@ TEST(Mission, PlannedSignalByPointPicksTheSiteNearestThePoint) {
   }
 }
 
+// a site steeper than the vehicle stands on is never chosen, however near the point: the one
+// beyond it is, and at exactly the limit a site still counts
+TEST(Mission, ASiteSteeperThanTheVehicleStandsOnIsNeverChosen) {
+  for (const auto& [slope, expected] : std::vector<std::pair<double, int>>{{12.0, 9}, {8.0, 3}}) {
+    ScriptedMission run(SmallSurvey());
+    ASSERT_EQ(MissionOptions{}.max_site_slope_deg, 8.0);
+    perception::LandingSite steep = Site(3, {2.0, 1.0, 0.0});
+    steep.slope_deg = slope;
+    run.sites = {steep, Site(9, {5.0, 2.0, 0.0})};
+    ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+    run.mission().OnOperator({run.t(), OperatorCommand::kLandNearPoint, 0, {1.0, 0.0, 0.0}});
+    ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+    ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+    EXPECT_EQ(*run.mission().chosen_site_id(), expected) << slope;
+  }
+}
+
 TEST(Mission, OperatorAskingForASiteNeverListedIsIgnored) {
   ScriptedMission run(SmallSurvey());
   run.sites = {Site(3, {2.0, 1.0, 0.0})};
