@@ -49,6 +49,24 @@ struct MissionOptions {
   // attempt goes somewhere else. 0: only the failed site itself
   double failed_site_radius = 2.0;
   EnergyModelOptions energy;  // the low-battery ranking
+  // deg: the steepest site the vehicle lands on (its slope: the cluster's mean normal). the
+  // detector's theta_th (the paper's 15 deg) bounds what a footprint may be, not what the landing
+  // gear stands on: a vehicle on a 12 deg slab rests tilted 12 deg, past the 10 deg at which it
+  // counts as tipped (success.max_tilt_deg). 8: 2 deg under that for the slope estimate's error and
+  // the feet settling on an uneven top
+  double max_site_slope_deg = 8.0;  // (0, 90]
+
+  // a designated structure (OperatorCommand::kLandOnStructure): the vehicle flies a lawn mower
+  // over the designated circle at the survey altitude, its lanes this far inside the circle's
+  // edge (the camera sees beyond its path), at least over a 2 m square
+  double structure_survey_margin = 4.0;  // m, >= 0
+  // then it ranks the sites inside the circle by their height above the street round it (the
+  // structure's top first), in bands this tall; within a band by the detector's score, then by
+  // the distance from the circle's centre
+  double structure_height_band = 0.5;  // m, > 0
+  // the street's height: the lower quartile of the mapped surface on a ring this wide outside
+  // the circle (the services' ground_height); the lowest site near it when the map has none
+  double structure_ground_ring = 4.0;  // m, > 0
 
   // unhealthy estimate
   double unhealthy_hover_time = 3.0;  // s of hover once the estimate goes unhealthy

@@ -58,7 +58,12 @@ Onboard::Onboard(const OnboardOptions& options)
                    [this](const msgs::StateEstimate& state, const Eigen::Vector3d& site_W) {
                      return planning::PlanLanding(map_.tree(), state, site_W, options_.planning);
                    },
-                   options.latency.planner}),
+                   options.latency.planner,
+                   // the street round a designated structure: the lower quartile of the surface
+                   // the map saw there (cars and debris on it stand above that)
+                   [this](const Eigen::Vector3d& centre_W, double r_in, double r_out) {
+                     return map_.SurfaceHeight(centre_W, r_in, r_out, 0.25);
+                   }}),
       vo_process_(options.latency.vo),
       detector_process_(options.latency.detector),
       mapping_process_(options.latency.mapping) {}

@@ -30,8 +30,14 @@ struct DenseSiteInputs {
 // projected at its depth (pinhole: r = f R / D px) fits both inside the edge-free disc J_FL and
 // inside the image (the distance to the first pixel outside the frame, where nothing is known).
 // candidates are then thinned to the one nearest each world cell's centre. writes
-// candidate_mask (CV_8U) and returns the number of candidate pixels.
+// candidate_mask (CV_8U) and returns the number of candidate pixels. with verdicts, each pixel's
+// verdict too, on the geometry alone wherever the footprint fits the view: safe (with its J)
+// where no edge lies within the footprint and the pixel is not steeper than theta_th (when
+// rejected), unsafe otherwise; unjudged outside the view or without depth. J decides where a new
+// site is made, never whether a known one is safe: it weighs in the energy to fly there and is
+// normalised per frame, so a site below the threshold in a frame that also sees open street is
+// "less preferred from here", not "unsafe"
 int ExtractDenseSites(const DenseSiteInputs& in, CellTable& cells, cv::Mat& candidate_mask,
-                      std::vector<DenseSite>& sites);
+                      std::vector<DenseSite>& sites, PixelVerdicts* verdicts = nullptr);
 
 }  // namespace lander::perception

@@ -56,7 +56,7 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
   const Elapsed steepness_time = steep_watch.Lap();
 
   // eq. 2-3
-  const FlatnessOptions flat = FlatnessSettings(geometry);
+  const FlatnessOptions flat = FlatnessSettings(input, geometry);
   watch.Lap();
   const FlatnessStats flatness = ComputeFlatness(*geometry.depth, *geometry.valid, range, flat,
                                                  quantised_, edges_, free_space_, j_fl_);
@@ -73,6 +73,7 @@ FrameResult PaperDetector::Detect(const FrameInput& input) {
   timing.Add("final_map", watch.Lap(), Bytes(decision_));
 
   result.candidate_pixels = DetectDenseSites(input, geometry, result.dense);
+  result.verdicts = {verdicts_.verdict.clone(), verdicts_.score.clone()};
   timing.Add("dense_detection", watch.Lap(),
              Bytes(candidates_) + cells_.bytes() + result.dense.capacity() * sizeof(DenseSite));
 
@@ -149,8 +150,11 @@ size_t PaperDetector::SteepnessBytes(const Geometry& geometry) const {
 }
 
 // eq. 2-3's edges: the depth steps, and the steep pixels and rough patches when asked or found
-FlatnessOptions PaperDetector::FlatnessSettings(const Geometry& geometry) const {
+FlatnessOptions PaperDetector::FlatnessSettings(const FrameInput& input,
+                                                const Geometry& geometry) const {
   FlatnessOptions flat;
+  flat.full_clearance = options_.flatness_full_clearance * input.footprint_radius *
+                        std::max(input.intrinsics.fx, input.intrinsics.fy);
   flat.canny_low_step = options_.canny_low_step;
   flat.canny_high_step = options_.canny_high_step;
   flat.quantisation_min_step = options_.quantisation_min_step;
@@ -198,7 +202,7 @@ int PaperDetector::DetectDenseSites(const FrameInput& input, const Geometry& geo
   dense_in.footprint_radius = input.footprint_radius;
   dense_in.min_cos_tilt = options_.reject_steeper ? min_cos_tilt_ : -2.0f;
   dense_in.cell_size = options_.dense_cell_size;
-  return ExtractDenseSites(dense_in, cells_, candidates_, dense);
+  return ExtractDenseSites(dense_in, cells_, candidates_, dense, &verdicts_);
 }
 
 // the frame in one line: what was found, and the scale used on noisy depth
