@@ -112,7 +112,8 @@ scoring::DetectionScore Episode::Detection() const {
 
 LandingScore Episode::Score() const {
   std::optional<int> target;
-  if (scenario_.planned && scenario_.planned->target) target = scenario_.planned->target->structure_id;
+  if (scenario_.planned && scenario_.planned->target)
+    target = scenario_.planned->target->structure_id;
   return ScoreLanding(monitor_->observation(), *ground_truth_, scenario_.success, target);
 }
 

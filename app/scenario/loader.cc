@@ -251,21 +251,24 @@ class Loader {
         }
       }
     } else {
-      const std::string kind = std::string("mission.trigger.target.kind = ") + ToString(target.kind);
+      const std::string kind =
+          std::string("mission.trigger.target.kind = ") + ToString(target.kind);
       if (s.trigger != TriggerKind::kPlanned) {
-        Error(Where(t + "kind"), "bad target: " + kind +
-                                     ": a designated structure needs mission.trigger.kind: planned");
+        Error(
+            Where(t + "kind"),
+            "bad target: " + kind + ": a designated structure needs mission.trigger.kind: planned");
       }
-      if (draft_.given.count("mission.trigger.site") || draft_.given.count("mission.trigger.point")) {
-        Error(Where(t + "kind"), "bad target: " + kind +
-                                     " excludes mission.trigger.site and mission.trigger.point");
+      if (draft_.given.count("mission.trigger.site") ||
+          draft_.given.count("mission.trigger.point")) {
+        Error(Where(t + "kind"),
+              "bad target: " + kind + " excludes mission.trigger.site and mission.trigger.point");
       }
       if (target.kind == TargetStructureKind::kBuilding) {
         if (!index) Error(Where(t + "kind"), "bad target: " + kind + " needs " + t + "index");
         if (nearest) {
-          Error(Where(t + "nearest"),
-                "bad target: " + t + "nearest has no meaning for kind building (use " + t +
-                    "index)");
+          Error(
+              Where(t + "nearest"),
+              "bad target: " + t + "nearest has no meaning for kind building (use " + t + "index)");
         }
         if (target.index < 0) {
           Error(Where(t + "index"), "out of range: " + t + "index = " +
@@ -274,9 +277,8 @@ class Loader {
       } else {
         if (!nearest) Error(Where(t + "kind"), "bad target: " + kind + " needs " + t + "nearest");
         if (index) {
-          Error(Where(t + "index"),
-                "bad target: " + t + "index has no meaning for " + kind + " (use " + t +
-                    "nearest)");
+          Error(Where(t + "index"), "bad target: " + t + "index has no meaning for " + kind +
+                                        " (use " + t + "nearest)");
         }
       }
       if (s.planned) s.planned->target = target;
@@ -294,11 +296,12 @@ class Loader {
     if (!s.planned || !s.planned->target) return;
     const std::string at = "mission.trigger.target.kind";
     if (s.world.kind != WorldSource::Kind::kPreset) {
-      Error(Where(at), std::string("bad target: mission.trigger.target: the world has no "
-                                   "structures (") +
-                           (s.world.kind == WorldSource::Kind::kMesh ? "an imported mesh, world.mesh"
-                                                                     : "an MJCF file, world.mjcf") +
-                           "): a designated structure needs a generated world (world.preset)");
+      Error(Where(at),
+            std::string("bad target: mission.trigger.target: the world has no "
+                        "structures (") +
+                (s.world.kind == WorldSource::Kind::kMesh ? "an imported mesh, world.mesh"
+                                                          : "an MJCF file, world.mjcf") +
+                "): a designated structure needs a generated world (world.preset)");
       return;
     }
     std::vector<worlds::Structure> structures;

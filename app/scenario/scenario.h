@@ -72,10 +72,10 @@ struct StructureTarget {
   int index = 0;                                      // kBuilding
   Eigen::Vector2d nearest = Eigen::Vector2d::Zero();  // m, W, kPile and kAnyStructure
   // resolved when the scenario is loaded (LoadScenario):
-  int structure_id = -1;                             // worlds::Structure::id
+  int structure_id = -1;                               // worlds::Structure::id
   Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();  // m, its enclosing circle's centre
-  double ground_z = 0.0;                             // m, W z of the street round it
-  double radius = 0.0;                               // m, its footprint's enclosing circle
+  double ground_z = 0.0;                               // m, W z of the street round it
+  double radius = 0.0;                                 // m, its footprint's enclosing circle
 };
 
 // the operator's planned landing signal; the sim side sends it (Onboard::OnOperator) at time_s

@@ -676,19 +676,16 @@ void DeclareMission(Schema& s) {
       "plans tried before giving up on sites");
   Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
       "sites this close to one whose plan failed are not tried (0: only that site)");
-  Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg",
-      "(0, 90]",
+  Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg", "(0, 90]",
       "a site steeper than this (its cluster's mean normal) is never chosen: the vehicle would "
       "rest tilted that much, whatever the detector's theta_th lets through");
   Add(s, m + "structure.survey_margin", F(scenario.onboard.mission.structure_survey_margin), "m",
-      ">= 0",
-      "a designated structure's survey: its lanes this far inside the designated circle");
-  Add(s, m + "structure.height_band", F(scenario.onboard.mission.structure_height_band), "m",
-      "> 0",
+      ">= 0", "a designated structure's survey: its lanes this far inside the designated circle");
+  Add(s, m + "structure.height_band", F(scenario.onboard.mission.structure_height_band), "m", "> 0",
       "sites on a designated structure rank by height above the street in bands this tall, "
       "then by score, then by distance from its centre");
-  Add(s, m + "structure.ground_ring", F(scenario.onboard.mission.structure_ground_ring), "m",
-      "> 0", "the street's height: the mapped surface on a ring this wide outside the circle");
+  Add(s, m + "structure.ground_ring", F(scenario.onboard.mission.structure_ground_ring), "m", "> 0",
+      "the street's height: the mapped surface on a ring this wide outside the circle");
   Add(s, m + "unhealthy_hover_time", F(scenario.onboard.mission.unhealthy_hover_time), "s", ">= 0",
       "");
   Add(s, m + "unhealthy_max_distance", F(scenario.onboard.mission.unhealthy_max_distance), "m",
@@ -724,14 +721,15 @@ void DeclareMission(Schema& s) {
                "planned: the structure the operator designates. the simulator resolves it from "
                "the world's ground truth and sends the vehicle its centre and enclosing radius "
                "only; generated worlds only");
-  AddEnum<TargetStructureKind>(s, m + "trigger.target.kind", F(target.kind),
-                      {{"none", TargetStructureKind::kNone},
-                       {"building", TargetStructureKind::kBuilding},
-                       {"pile", TargetStructureKind::kPile},
-                       {"any_structure", TargetStructureKind::kAnyStructure}},
-                      "building: the target.index-th building from the launch point; pile: the "
-                      "debris pile nearest target.nearest; any_structure: the structure of any "
-                      "kind nearest target.nearest; none: no structure");
+  AddEnum<TargetStructureKind>(
+      s, m + "trigger.target.kind", F(target.kind),
+      {{"none", TargetStructureKind::kNone},
+       {"building", TargetStructureKind::kBuilding},
+       {"pile", TargetStructureKind::kPile},
+       {"any_structure", TargetStructureKind::kAnyStructure}},
+      "building: the target.index-th building from the launch point; pile: the "
+      "debris pile nearest target.nearest; any_structure: the structure of any "
+      "kind nearest target.nearest; none: no structure");
   Add(s, m + "trigger.target.index", F(target.index), "", ">= 0, < buildings",
       "building: 0 is the building nearest the launch point, 1 the next, ...");
   Add(s, m + "trigger.target.nearest", F(target.nearest), "m", "finite",

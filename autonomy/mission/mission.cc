@@ -262,8 +262,9 @@ bool Mission::CheckSignals(const MissionInput& in) {
     }
     if (command.kind == OperatorCommand::kLandOnStructure) {
       if (!(command.radius > 0.0) || !command.point_W.allFinite()) {
-        Note(in.t, "operator designated a structure without a finite point and a radius > 0: "
-                   "ignored");
+        Note(in.t,
+             "operator designated a structure without a finite point and a radius > 0: "
+             "ignored");
         continue;
       }
       planned_site_id_.reset();
@@ -326,9 +327,9 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
   switch (trigger_) {
     case LandingTrigger::kPlanned: {
       if (structure_radius_) {
-        std::vector<RankedSite> on = RankOnStructure(in.sites, planned_point_W_, *structure_radius_,
-                                                     StructureGround(in),
-                                                     options_.structure_height_band, excluded);
+        std::vector<RankedSite> on =
+            RankOnStructure(in.sites, planned_point_W_, *structure_radius_, StructureGround(in),
+                            options_.structure_height_band, excluded);
         // nothing landable inside the circle: as near to the structure as there is
         return on.empty() ? RankNearPoint(in.sites, planned_point_W_, excluded) : on;
       }
@@ -397,9 +398,8 @@ MissionCommand Mission::StartStructureSurvey(const MissionInput& in) {
   const double z = launch_W_->z() + options_.survey_altitude;
   const double half = std::max(1.0, *structure_radius_ - options_.structure_survey_margin);
   const Eigen::Vector2d c = planned_point_W_.head<2>();
-  const std::vector<Eigen::Vector3d> corners =
-      LawnMowerCorners(c - Eigen::Vector2d(half, half), c + Eigen::Vector2d(half, half), z,
-                       options_.lane_spacing);
+  const std::vector<Eigen::Vector3d> corners = LawnMowerCorners(
+      c - Eigen::Vector2d(half, half), c + Eigen::Vector2d(half, half), z, options_.lane_spacing);
   const Eigen::Vector3d p = in.estimate.p_W.allFinite() ? in.estimate.p_W : *launch_W_;
   survey_legs_.clear();
   survey_legs_.push_back({Eigen::Vector3d(p.x(), p.y(), std::max(z, p.z())), options_.climb_speed});

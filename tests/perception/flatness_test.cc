@@ -18,8 +18,7 @@ Flat RunFlatness(const cv::Mat& depth_in, const FlatnessOptions& options = {}) {
   cv::Mat depth, valid, j_de, quantised, free_space;
   Flat f;
   const DepthStats range = ComputeDepthAccuracy(depth_in, 0.05, 20.0, depth, valid, j_de);
-  f.stats =
-      ComputeFlatness(depth, valid, range, options, quantised, f.edges, free_space, f.j_fl);
+  f.stats = ComputeFlatness(depth, valid, range, options, quantised, f.edges, free_space, f.j_fl);
   return f;
 }
 

@@ -158,7 +158,7 @@ TEST(LandingPlanner, SameSeedGivesTheSamePlan) {
 
 TEST(LandingPlanner, NoPathCasesGiveTheirStatus) {
   std::vector<Box> boxes = GroundAndWall(10.0, 5.0, 20.0, 0.0, 0.0);
-  boxes.push_back({{24, -1, 2.5}, {26, 1, 3.5}});   // a slab 2.5 m above the site (25, 0)
+  boxes.push_back({{24, -1, 2.5}, {26, 1, 3.5}});  // a slab 2.5 m above the site (25, 0)
   // a post 0.5 m beside the site (-6, 3.25): inside the descent column's clearance (vehicle
   // radius + descent margin, 0.65 m) at every height, above the post too
   boxes.push_back({{-5.5, 3, 0}, {-5, 3.5, 1.5}});

@@ -27,8 +27,8 @@ std::vector<std::filesystem::path> ShippedScenarios() {
   return files;
 }
 
-const std::vector<std::string> kHardSuite = {"building_top",  "debris_pile",
-                                             "tilted_slabs",  "parapet_roof",
+const std::vector<std::string> kHardSuite = {"building_top",           "debris_pile",
+                                             "tilted_slabs",           "parapet_roof",
                                              "pile_fine_debris_noisy", "low_battery_pile"};
 
 TEST(ScenarioLoader, EveryShippedScenarioValidates) {
@@ -114,7 +114,8 @@ TEST(ScenarioLoader, TheHardSuiteDesignatesStructuresAndLandsOnThem) {
   EXPECT_EQ(fine.world.spec.pile_fine_size_max, 0.2);
   EXPECT_EQ(load("debris_pile").world.preset, "debris_pile");
   const Scenario battery = load("low_battery_pile");
-  EXPECT_GT(battery.sim.battery.initial_state_of_charge, battery.onboard.mission.low_battery_threshold);
+  EXPECT_GT(battery.sim.battery.initial_state_of_charge,
+            battery.onboard.mission.low_battery_threshold);
 }
 
 TEST(ScenarioLoader, EmptyMappingGivesTheDefaultsAndTheyValidate) {

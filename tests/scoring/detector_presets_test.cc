@@ -63,7 +63,8 @@ SurveyResult Survey(const sim::WorldMjcf& world, const Eigen::AlignedBox2d& trut
   px4_options.detector = perception::DetectorKind::kPx4;
   perception::SitePipeline paper(paper_options), px4(px4_options);
   // the paper's list: every site of every frame, never withdrawn
-  perception::PerceptionOptions paper_single_options = paper_options, px4_single_options = px4_options;
+  perception::PerceptionOptions paper_single_options = paper_options,
+                                px4_single_options = px4_options;
   for (perception::PerceptionOptions* o : {&paper_single_options, &px4_single_options}) {
     o->sites.min_views = 1;
     o->sites.withdraw_unsafe = false;
@@ -176,9 +177,9 @@ TEST(DetectorPresets, PrecisionAndRecallOfBothDetectorsOnThePresets) {
   std::map<std::string, SurveyResult> results;
   for (const char* name : {"collapsed_block", "rubble_field", "flat_control", "debris_pile"}) {
     const worlds::World world = test_support::GenerateSurveyWorld({name, 1});
-    const SurveyResult r = Survey(
-        world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
-        PresetSurvey());
+    const SurveyResult r =
+        Survey(world.mjcf, Eigen::AlignedBox2d(Eigen::Vector2d(-26, -21), Eigen::Vector2d(26, 21)),
+               PresetSurvey());
     Print(name, r);
     ASSERT_EQ(r.paper.status, ScoringStatus::kOk) << r.paper.message;
     ASSERT_EQ(r.px4.status, ScoringStatus::kOk) << r.px4.message;
