@@ -80,14 +80,13 @@ void AddStoreyStumps(Layout& layout, RandomStream& rng, const WorldSpec& spec,
   const Eigen::Quaterniond q(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
   const int stumps = IntBetween(rng, 4, 7);
   for (int k = 0; k < stumps; ++k) {
-    const Eigen::Vector2d at =
-        xy + R * Eigen::Vector2d(Between(rng, -0.8, 0.8) * half.x(), Between(rng, -0.8, 0.8) * half.y());
+    const Eigen::Vector2d at = xy + R * Eigen::Vector2d(Between(rng, -0.8, 0.8) * half.x(),
+                                                        Between(rng, -0.8, 0.8) * half.y());
     const double side = Between(rng, 0.3, 0.5);
     const double height = spec.storey_height * Between(rng, 0.75, 1.0);
-    std::vector<Solid> stump{BoxSolid(name + "_stump" + std::to_string(k),
-                                      Eigen::Vector3d(at.x(), at.y(), 50.0), q,
-                                      Eigen::Vector3d(0.5 * side, 0.5 * side, 0.5 * height),
-                                      materials::kConcrete)};
+    std::vector<Solid> stump{
+        BoxSolid(name + "_stump" + std::to_string(k), Eigen::Vector3d(at.x(), at.y(), 50.0), q,
+                 Eigen::Vector3d(0.5 * side, 0.5 * side, 0.5 * height), materials::kConcrete)};
     layout.Drop(stump, structure);
   }
 }
@@ -109,10 +108,11 @@ void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spe
   }
   const double base = low - 0.3;  // footing in the ground
   const double roof = high + Between(rng, spec.roof_height_min, spec.roof_height_max);
-  layout.Place({BoxSolid(name + "_body", Eigen::Vector3d(f.centre.x(), f.centre.y(), 0.5 * (base + roof)),
-                         q_yaw, Eigen::Vector3d(f.half.x(), f.half.y(), 0.5 * (roof - base)),
-                         materials::kConcrete)},
-               structure);
+  layout.Place(
+      {BoxSolid(name + "_body", Eigen::Vector3d(f.centre.x(), f.centre.y(), 0.5 * (base + roof)),
+                q_yaw, Eigen::Vector3d(f.half.x(), f.half.y(), 0.5 * (roof - base)),
+                materials::kConcrete)},
+      structure);
   const double t = spec.wall_thickness;
   const int fallen = Chance(rng, 0.3) ? IntBetween(rng, 0, 3) : -1;
   for (int side = 0; side < 4; ++side) {
@@ -140,16 +140,17 @@ void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spe
     const Eigen::Vector3d half =
         0.5 * size * Eigen::Vector3d(1, Between(rng, 0.4, 1), Between(rng, 0.2, 0.6));
     const Eigen::Vector2d xy =
-        f.centre + R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
-                                       Between(rng, -1, 1) * (inner.y() - half.x()));  // any way round
+        f.centre +
+        R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
+                            Between(rng, -1, 1) * (inner.y() - half.x()));  // any way round
     const Eigen::Quaterniond q = PieceAttitude(rng);
     const std::string piece = name + "_roof" + std::to_string(i);
-    std::vector<Solid> solid{
-        Chance(rng, 0.5)
-            ? BoxSolid(piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q, half,
-                       materials::kRubble)
-            : PolytopeSolid(layout.scene(), piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0),
-                            q, ChippedBox(rng, half), materials::kConcrete)};
+    std::vector<Solid> solid{Chance(rng, 0.5)
+                                 ? BoxSolid(piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q,
+                                            half, materials::kRubble)
+                                 : PolytopeSolid(layout.scene(), piece,
+                                                 Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q,
+                                                 ChippedBox(rng, half), materials::kConcrete)};
     layout.Drop(solid, structure);
   }
 }
@@ -215,8 +216,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
                               Between(rng, -1, 1) * (inner.y() - half.y()));
       const std::string slab = name + "_slab" + std::to_string(k);
       if (spec.storey_height > 0.0) {
-        AddStoreyStumps(layout, storey_rng, spec, slab, f.centre + offset, f.yaw, half,
-                        structure);
+        AddStoreyStumps(layout, storey_rng, spec, slab, f.centre + offset, f.yaw, half, structure);
       }
       if (!flat && Chance(rng, 0.3)) {
         // folded: two halves tilted about the fold line, each dropped on its own

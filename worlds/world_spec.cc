@@ -29,8 +29,8 @@ std::string Count(const char* name, int n, int max) {
 }
 
 // a range min..max, each in [lo, hi] of the unit, min <= max: "" or the message with the unit
-std::string UnitRange(const char* min_name, double min, const char* max_name, double max,
-                      double lo, double hi, const char* unit) {
+std::string UnitRange(const char* min_name, double min, const char* max_name, double max, double lo,
+                      double hi, const char* unit) {
   std::ostringstream rule;
   rule << "must be in [" << lo << ", " << hi << "] " << unit;
   if (!std::isfinite(min) || min < lo || min > hi) return FieldError(min_name, min, rule.str());
@@ -43,8 +43,8 @@ std::string UnitRange(const char* min_name, double min, const char* max_name, do
 // launch pad
 std::string ValidatePiles(const WorldSpec& w) {
   if (std::string e = Count("pile_count", w.pile_count, 20); !e.empty()) return e;
-  if (std::string e = UnitRange("pile_size_min", w.pile_size_min, "pile_size_max",
-                                w.pile_size_max, 2.0, 100.0, "m");
+  if (std::string e = UnitRange("pile_size_min", w.pile_size_min, "pile_size_max", w.pile_size_max,
+                                2.0, 100.0, "m");
       !e.empty()) {
     return e;
   }
@@ -73,14 +73,14 @@ std::string ValidatePiles(const WorldSpec& w) {
     return e;
   }
   if (std::string e = Fraction("pile_level_fraction", w.pile_level_fraction); !e.empty()) return e;
-  if (std::string e = UnitRange("pile_slab_tilt_min_deg", w.pile_slab_tilt_min_deg,
-                                "pile_slab_tilt_max_deg", w.pile_slab_tilt_max_deg, 0.0, 80.0,
-                                "deg");
+  if (std::string e =
+          UnitRange("pile_slab_tilt_min_deg", w.pile_slab_tilt_min_deg, "pile_slab_tilt_max_deg",
+                    w.pile_slab_tilt_max_deg, 0.0, 80.0, "deg");
       !e.empty()) {
     return e;
   }
-  if (std::string e = UnitRange("pile_block_size_min", w.pile_block_size_min,
-                                "pile_block_size_max", w.pile_block_size_max, 0.05, 5.0, "m");
+  if (std::string e = UnitRange("pile_block_size_min", w.pile_block_size_min, "pile_block_size_max",
+                                w.pile_block_size_max, 0.05, 5.0, "m");
       !e.empty()) {
     return e;
   }
@@ -174,7 +174,8 @@ std::string WorldSpec::Validate() const {
     return e;
   }
   if (!IsNonNegative(roof_debris_density) || roof_debris_density > 500.0) {
-    return FieldError("roof_debris_density", roof_debris_density, "must be in [0, 500] per 100 m^2");
+    return FieldError("roof_debris_density", roof_debris_density,
+                      "must be in [0, 500] per 100 m^2");
   }
   if (std::string e = ValidatePiles(*this); !e.empty()) return e;
   if (!IsNonNegative(debris_density) || debris_density > 500.0) {

@@ -39,10 +39,10 @@ struct WorldSpec {
   // share of the buildings still standing: a body up to a flat roof with parapets round its edge
   // and debris on it (the rest collapsed as above)
   double building_standing_fraction = 0.0;
-  double roof_height_min = 4.0;      // m above the ground, range of a standing building's roof
-  double roof_height_max = 7.0;      // m
-  double parapet_height_min = 0.6;   // m above the roof, range of each side's parapet
-  double parapet_height_max = 1.2;   // m
+  double roof_height_min = 4.0;       // m above the ground, range of a standing building's roof
+  double roof_height_max = 7.0;       // m
+  double parapet_height_min = 0.6;    // m above the roof, range of each side's parapet
+  double parapet_height_max = 1.2;    // m
   double roof_debris_density = 20.0;  // pieces per 100 m^2 of roof
 
   // debris: random convex pieces settled onto what is below them
@@ -57,23 +57,23 @@ struct WorldSpec {
   // cone, under slabs, blocks and fine debris dropped onto it. level patches a footprint wide
   // are the tops of the slabs that came to rest nearly level and stayed clear of the debris
   // that fell after them: pile_level_fraction and the densities set how rare they are
-  int pile_count = 0;                 // heaps (each placed away from the launch pad and the others)
-  double pile_size_min = 12.0;        // m, heap diameter range
-  double pile_size_max = 20.0;        // m
-  double pile_height_min = 2.5;       // m, height of the finished heap above the street
-  double pile_height_max = 5.0;       // m
-  double pile_slab_density = 10.0;    // slabs per 100 m^2 of heap
-  double pile_slab_size_min = 1.5;    // m, longest side of a slab
-  double pile_slab_size_max = 4.0;    // m
-  double pile_level_fraction = 0.3;   // share of the slabs that come to rest within 2 deg of level
+  int pile_count = 0;                // heaps (each placed away from the launch pad and the others)
+  double pile_size_min = 12.0;       // m, heap diameter range
+  double pile_size_max = 20.0;       // m
+  double pile_height_min = 2.5;      // m, height of the finished heap above the street
+  double pile_height_max = 5.0;      // m
+  double pile_slab_density = 10.0;   // slabs per 100 m^2 of heap
+  double pile_slab_size_min = 1.5;   // m, longest side of a slab
+  double pile_slab_size_max = 4.0;   // m
+  double pile_level_fraction = 0.3;  // share of the slabs that come to rest within 2 deg of level
   double pile_slab_tilt_min_deg = 5.0;   // deg, tilt range of the other slabs
   double pile_slab_tilt_max_deg = 40.0;  // deg
-  double pile_block_density = 40.0;   // chipped blocks per 100 m^2 of heap
-  double pile_block_size_min = 0.3;   // m, longest side of a block
-  double pile_block_size_max = 1.2;   // m
-  double pile_fine_density = 120.0;   // fine debris pieces per 100 m^2 of heap
-  double pile_fine_size_min = 0.05;   // m, longest side of a fine piece
-  double pile_fine_size_max = 0.3;    // m
+  double pile_block_density = 40.0;      // chipped blocks per 100 m^2 of heap
+  double pile_block_size_min = 0.3;      // m, longest side of a block
+  double pile_block_size_max = 1.2;      // m
+  double pile_fine_density = 120.0;      // fine debris pieces per 100 m^2 of heap
+  double pile_fine_size_min = 0.05;      // m, longest side of a fine piece
+  double pile_fine_size_max = 0.3;       // m
 
   // other clutter
   int car_count = 6;  // cars, many overturned

@@ -245,8 +245,7 @@ Command AddDetectCommand(CLI::App& app) {
       "detect",
       "run the landing-site detector on one depth image (16-bit PNG in mm, 32-bit float TIFF or "
       "EXR in m); writes the costmaps and decision map as colour PNGs, DIR/sites.png and "
-      "DIR/sites.json (the single-frame site list: one image cannot give detector.min_views "
-      "views), "
+      "DIR/sites.json (the single-frame list: one image cannot give detector.min_views views), "
       "and prints the per-stage timing");
   detect
       ->add_option("--depth", args->depth,

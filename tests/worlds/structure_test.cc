@@ -17,8 +17,8 @@ namespace lander::worlds {
 namespace {
 
 TEST(Structure, ConvexHullOfASquareWithInnerPointsIsItsCornersCounterClockwise) {
-  const std::vector<Eigen::Vector2d> hull = ConvexHull(
-      {{1, 1}, {0, 0}, {2, 0}, {0.5, 1.5}, {2, 2}, {1, 0}, {0, 2}, {1.9, 0.1}, {0, 1}});
+  const std::vector<Eigen::Vector2d> hull =
+      ConvexHull({{1, 1}, {0, 0}, {2, 0}, {0.5, 1.5}, {2, 2}, {1, 0}, {0, 2}, {1.9, 0.1}, {0, 1}});
   ASSERT_EQ(hull.size(), 4u);  // collinear edge points (1, 0), (0, 1) dropped
   EXPECT_EQ(hull[0], Eigen::Vector2d(0, 0));
   EXPECT_EQ(hull[1], Eigen::Vector2d(2, 0));
@@ -37,8 +37,8 @@ TEST(Structure, ConvexHullOfASquareWithInnerPointsIsItsCornersCounterClockwise) 
 TEST(Structure, ContainsAndDistanceOnAKnownTriangle) {
   const std::vector<Eigen::Vector2d> tri = {{0, 0}, {4, 0}, {0, 3}};
   EXPECT_TRUE(ConvexPolygonContains(tri, {1, 1}));
-  EXPECT_TRUE(ConvexPolygonContains(tri, {2, 0}));      // on an edge
-  EXPECT_TRUE(ConvexPolygonContains(tri, {4, 0}));      // a corner
+  EXPECT_TRUE(ConvexPolygonContains(tri, {2, 0}));       // on an edge
+  EXPECT_TRUE(ConvexPolygonContains(tri, {4, 0}));       // a corner
   EXPECT_FALSE(ConvexPolygonContains(tri, {2.1, 1.5}));  // beyond the hypotenuse 3x + 4y = 12
   EXPECT_FALSE(ConvexPolygonContains(tri, {-0.01, 1}));
   EXPECT_DOUBLE_EQ(DistanceToConvexPolygon(tri, {1, 1}), 0.0);
