@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 #include "autonomy/perception/site_pipeline.h"
 #include "tests/support/camera_poses.h"
@@ -25,6 +26,23 @@ constexpr double kFootprint = 0.5;  // m
 FrameInput Frame(const Scene& scene, const msgs::CameraIntrinsics& k,
                  const Eigen::Isometry3d& T_W_C) {
   return test_support::SceneFrame(scene, k, T_W_C, kFootprint);
+}
+
+// the world point of every candidate pixel of a frame, with its pixel
+struct CandidatePoint {
+  int u, v;
+  Eigen::Vector3d p_W;
+};
+std::vector<CandidatePoint> CandidatePoints(const FrameResult& r, const FrameInput& in,
+                                            const msgs::CameraIntrinsics& k,
+                                            const Eigen::Isometry3d& T_W_C) {
+  std::vector<CandidatePoint> out;
+  for (int v = 0; v < k.height; ++v)
+    for (int u = 0; u < k.width; ++u) {
+      if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
+      out.push_back({u, v, test_support::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u))});
+    }
+  return out;
 }
 
 // distance in px from pixel (u, v) to the first pixel outside the image
@@ -112,14 +130,10 @@ TEST(PaperDetector, NoSiteFootprintOverlapsABoxOrItsEdge) {
     ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
     ASSERT_GT(r.candidate_pixels, 0);
     double closest = 1e9;
-    for (int v = 0; v < k.height; ++v)
-      for (int u = 0; u < k.width; ++u) {
-        if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-        const Eigen::Vector3d p =
-            test_support::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
-        ASSERT_LT(p.z(), 0.01) << "a site on the box top at " << u << "," << v;
-        closest = std::min(closest, DistanceToBox(p, box));
-      }
+    for (const auto& [u, v, p] : CandidatePoints(r, in, k, T_W_C)) {
+      ASSERT_LT(p.z(), 0.01) << "a site on the box top at " << u << "," << v;
+      closest = std::min(closest, DistanceToBox(p, box));
+    }
     EXPECT_GE(closest, kFootprint - pixel_m) << "threshold " << threshold;
     if (threshold < 0.5) {
       EXPECT_LT(closest, kFootprint + 10 * pixel_m) << "the footprint filter is far too cautious";
@@ -150,17 +164,13 @@ TEST(PaperDetector, CappedFlatnessLetsAClearSlabScoreBesideOpenGround) {
   const double pixel_m = 10.0 / k.fx;
   const auto on_slab = [&](const FrameResult& r) {
     int n = 0;
-    for (int v = 0; v < k.height; ++v)
-      for (int u = 0; u < k.width; ++u) {
-        if (!r.candidate_mask.at<uint8_t>(v, u)) continue;
-        const Eigen::Vector3d p =
-            test_support::PixelToWorld(k, T_W_C, u, v, in.depth.at<float>(v, u));
-        if (p.z() < 1.99) continue;
-        ++n;
-        const double clearance = std::min(std::min(p.x() - slab.min.x(), slab.max.x() - p.x()),
-                                          std::min(p.y() - slab.min.y(), slab.max.y() - p.y()));
-        EXPECT_GE(clearance, kFootprint - pixel_m) << u << "," << v;
-      }
+    for (const auto& [u, v, p] : CandidatePoints(r, in, k, T_W_C)) {
+      if (p.z() < 1.99) continue;
+      ++n;
+      const double clearance = std::min(std::min(p.x() - slab.min.x(), slab.max.x() - p.x()),
+                                        std::min(p.y() - slab.min.y(), slab.max.y() - p.y()));
+      EXPECT_GE(clearance, kFootprint - pixel_m) << u << "," << v;
+    }
     return n;
   };
   PaperDetectorOptions eq3 = WithLayers();
