@@ -70,7 +70,8 @@ const Structure* GroundTruth::FindStructure(int id) const {
   return nullptr;
 }
 
-double GroundTruth::SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon) const {
+double GroundTruth::SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon,
+                                   double min_height) const {
   Eigen::AlignedBox2d box;
   for (const Eigen::Vector2d& p : polygon) box.extend(p);
   int r0, c0, r1, c1;
@@ -83,7 +84,7 @@ double GroundTruth::SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon) 
     for (int c = std::max(0, c0); c <= std::min(frame_.cols - 1, c1); ++c) {
       if (!ConvexPolygonContains(polygon, frame_.CellCentre(r, c))) continue;
       ++inside;
-      safe += safety_.safe.at<uint8_t>(r, c) != 0;
+      safe += safety_.safe.at<uint8_t>(r, c) != 0 && height_.at<float>(r, c) >= min_height;
     }
   }
   return inside > 0 ? static_cast<double>(safe) / inside : 0.0;

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <limits>
 #include <opencv2/core.hpp>
 #include <string>
 
@@ -51,8 +52,10 @@ class GroundTruth {
   const std::vector<Structure>& structures() const { return structures_; }
   void SetStructures(std::vector<Structure> structures) { structures_ = std::move(structures); }
   const Structure* FindStructure(int id) const;  // nullptr for an unknown id
-  // share of the safe cells among those whose centre lies inside the polygon (0 when none does)
-  double SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon) const;
+  // share of the cells whose centre lies inside the polygon that are safe and at least
+  // min_height (m, z) high (0 when no centre lies inside)
+  double SafeFractionIn(const std::vector<Eigen::Vector2d>& polygon,
+                        double min_height = -std::numeric_limits<double>::infinity()) const;
 
  private:
   float At(const cv::Mat& map, double x, double y) const;

@@ -253,7 +253,8 @@ WorldSpec Preset(const std::string& name) {
   if (name == "debris_pile") {
     // two large heaps of slabs, blocks and fine debris on an open street with a little clutter:
     // level patches a footprint wide are rare on the heaps (2 % to 15 % of a heap's ground
-    // truth is safe for the vehicle's footprint; worlds test DebrisPile.SafeFraction)
+    // truth 0.5 m or more above the street is safe for the vehicle's footprint; worlds test
+    // DebrisPile.LevelPatchesOnTheHeapsAreRare)
     s.building_count = 0;
     s.mound_density = 0.3;
     s.mound_height_max = 0.6;

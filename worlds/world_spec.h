@@ -65,13 +65,13 @@ struct WorldSpec {
   double pile_slab_density = 10.0;   // slabs per 100 m^2 of heap
   double pile_slab_size_min = 1.5;   // m, longest side of a slab
   double pile_slab_size_max = 4.0;   // m
-  double pile_level_fraction = 0.3;  // share of the slabs that come to rest within 2 deg of level
+  double pile_level_fraction = 0.5;  // share of the slabs that come to rest within 2 deg of level
   double pile_slab_tilt_min_deg = 5.0;   // deg, tilt range of the other slabs
   double pile_slab_tilt_max_deg = 40.0;  // deg
-  double pile_block_density = 40.0;      // chipped blocks per 100 m^2 of heap
+  double pile_block_density = 30.0;      // chipped blocks per 100 m^2 of heap
   double pile_block_size_min = 0.3;      // m, longest side of a block
   double pile_block_size_max = 1.2;      // m
-  double pile_fine_density = 120.0;      // fine debris pieces per 100 m^2 of heap
+  double pile_fine_density = 60.0;       // fine debris pieces per 100 m^2 of heap
   double pile_fine_size_min = 0.05;      // m, longest side of a fine piece
   double pile_fine_size_max = 0.3;       // m
 
