@@ -621,6 +621,8 @@ void DeclareOnboard(Schema& s) {
   Add(s, "mapping.max_range", F(scenario.onboard.octomap.max_range), "m", "> min_range", "");
   Add(s, "mapping.min_range", F(scenario.onboard.octomap.min_range), "m", ">= 0", "");
   Add(s, "mapping.pixel_stride", F(scenario.onboard.octomap.pixel_stride), "px", ">= 1", "");
+  Add(s, "mapping.surface_cell", F(scenario.onboard.surface.cell_size), "m", "> 0",
+      "cell of the fine top surface the descent column is checked on");
 
   s.AddSection("planning", "RRT* + minimum-snap landing planner");
   Add(s, "planning.hover_height", F(scenario.onboard.planning.hover_height), "m", "> 0",
@@ -631,6 +633,10 @@ void DeclareOnboard(Schema& s) {
   Add(s, "planning.descent_margin", F(scenario.onboard.planning.collision.descent_margin), "m",
       "0..safety margin (0.3)",
       "clearance beyond the vehicle's radius round the vertical descent column");
+  Add(s, "planning.descent_ground_clearance",
+      F(scenario.onboard.planning.collision.descent_ground_clearance), "m", ">= 0",
+      "on the fine surface map, what stands at most this far above the site in the descent "
+      "column passes under the airframe");
   Add(s, "planning.touchdown_height", F(scenario.onboard.planning.touchdown_height), "m", "> 0",
       "body origin above the site at the end");
   Add(s, "planning.descent_speed", F(scenario.onboard.planning.descent_speed), "m/s", "> 0", "");
@@ -676,6 +682,10 @@ void DeclareMission(Schema& s) {
       "plans tried before giving up on sites");
   Add(s, m + "failed_site_radius", F(scenario.onboard.mission.failed_site_radius), "m", ">= 0",
       "sites this close to one whose plan failed are not tried (0: only that site)");
+  Add(s, m + "blocked_descent_radius", F(scenario.onboard.mission.blocked_descent_radius), "m",
+      ">= 0",
+      "the same for a plan that failed on a blocked descent column: the obstacle is beside that "
+      "spot, and a neighbour farther from it may be clear");
   Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg", "(0, 90]",
       "a site steeper than this (its cluster's mean normal) is never chosen: the vehicle would "
       "rest tilted that much, whatever the detector's theta_th lets through");

@@ -316,10 +316,11 @@ bool Mission::CheckSignals(const MissionInput& in) {
 std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
   // not again: the sites tried, and those near a failed one; never: those too steep
   std::set<int> excluded = tried_;
-  const double r2 = options_.failed_site_radius * options_.failed_site_radius;
   for (const perception::LandingSite& site : in.sites) {
-    for (const Eigen::Vector3d& failed : failed_W_) {
-      if ((site.p_W - failed).squaredNorm() <= r2) excluded.insert(site.id);
+    for (const FailedSite& failed : failed_) {
+      if ((site.p_W - failed.p_W).squaredNorm() <= failed.radius * failed.radius) {
+        excluded.insert(site.id);
+      }
     }
     // steeper than the vehicle rests on, though the detector's theta_th let it through
     if (site.slope_deg > options_.max_site_slope_deg) excluded.insert(site.id);
@@ -502,11 +503,16 @@ MissionCommand Mission::TakeSitePlan(const MissionInput& in, PendingPlan pending
   planning::LandingPlan& plan = pending.plan;
   const std::string site = "site " + std::to_string(best.site.id);
   if (plan.status != planning::LandingPlanStatus::kSuccess) {
-    failed_W_.push_back(best.site.p_W);
+    // a blocked descent is the obstacle beside this spot: a neighbour a little farther from it
+    // may be clear. other failures (no path, unknown space round the goal) hold for the
+    // neighbourhood
+    const double radius = plan.status == planning::LandingPlanStatus::kDescentBlocked
+                              ? options_.blocked_descent_radius
+                              : options_.failed_site_radius;
+    failed_.push_back({best.site.p_W, radius});
     Note(in.t,
          "plan to " + site + best.why + " failed: " + planning::ToString(plan.status) + " " +
-             plan.message +
-             Format("; trying the next site more than %.1f m away", options_.failed_site_radius),
+             plan.message + Format("; trying the next site more than %.1f m away", radius),
          best.site.id);
     return Command(MissionCommand::Kind::kKeep);
   }

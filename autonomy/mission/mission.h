@@ -173,7 +173,11 @@ class Mission {
   // every site ever listed, by id (an id may vanish when clusters merge)
   std::map<int, Eigen::Vector3d> seen_sites_W_;
   std::set<int> tried_;
-  std::vector<Eigen::Vector3d> failed_W_;  // m, the sites whose plans failed
+  struct FailedSite {
+    Eigen::Vector3d p_W;  // m
+    double radius = 0.0;  // m, the sites this close are not tried
+  };
+  std::vector<FailedSite> failed_;  // the sites whose plans failed
   int attempts_ = 0;
   std::optional<int> chosen_site_id_;
   std::optional<Eigen::Vector3d> target_W_;

@@ -59,6 +59,9 @@ std::string MissionOptions::Validate() const {
   if (!IsNonNegative(failed_site_radius)) {
     return FieldError("failed_site_radius", failed_site_radius, "must be >= 0");
   }
+  if (!IsNonNegative(blocked_descent_radius)) {
+    return FieldError("blocked_descent_radius", blocked_descent_radius, "must be >= 0");
+  }
   if (std::string e = Nested("energy", energy.Validate()); !e.empty()) return e;
   if (!IsNonNegative(structure_survey_margin)) {
     return FieldError("structure_survey_margin", structure_survey_margin, "must be >= 0 m");

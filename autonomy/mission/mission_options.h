@@ -48,6 +48,9 @@ struct MissionOptions {
   // share the obstacles that failed it (a roof's sites behind the same parapet), so the next
   // attempt goes somewhere else. 0: only the failed site itself
   double failed_site_radius = 2.0;
+  // m, the same when the plan failed on a blocked descent column: the obstacle is beside that
+  // spot, and a site this much farther from it clears it by as much. 0: only the failed site
+  double blocked_descent_radius = 0.3;
   EnergyModelOptions energy;  // the low-battery ranking
   // deg: the steepest site the vehicle lands on (its slope: the cluster's mean normal). the
   // detector's theta_th (the paper's 15 deg) bounds what a footprint may be, not what the landing

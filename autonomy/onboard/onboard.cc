@@ -51,12 +51,14 @@ Onboard::Onboard(const OnboardOptions& options)
       estimator_(options.estimation),
       pipeline_(WithLayers(options.perception, options.artifacts.keep_layers)),
       map_(options.octomap),
+      surface_(options.surface),
       mesh_(options.mesh),
       controller_(options.control),
       mission_(options.mission,
                mission::MissionServices{
                    [this](const msgs::StateEstimate& state, const Eigen::Vector3d& site_W) {
-                     return planning::PlanLanding(map_.tree(), state, site_W, options_.planning);
+                     return planning::PlanLanding(map_.tree(), state, site_W, options_.planning,
+                                                  SurfaceRound(site_W));
                    },
                    options.latency.planner,
                    // the street round a designated structure: the lower quartile of the surface
@@ -80,6 +82,27 @@ void Onboard::Advance(double t) {
     if (!next) return;
     next->DeliverDue(t);
   }
+}
+
+std::shared_ptr<const planning::SurfacePatch> Onboard::SurfaceRound(
+    const Eigen::Vector3d& site_W) const {
+  auto patch = std::make_shared<planning::SurfacePatch>();
+  const double cell = surface_.options().cell_size;
+  const double half = options_.planning.collision.DescentClearanceRadius() + cell;
+  const Eigen::Vector2i lo = surface_.CellOf(site_W.x() - half, site_W.y() - half);
+  const Eigen::Vector2i hi = surface_.CellOf(site_W.x() + half, site_W.y() + half);
+  patch->cell_size = cell;
+  patch->origin_W = surface_.CellCentre(lo).array() - 0.5 * cell;
+  patch->cols = hi.x() - lo.x() + 1;
+  patch->rows = hi.y() - lo.y() + 1;
+  patch->top.reserve(static_cast<size_t>(patch->cols) * patch->rows);
+  for (int row = lo.y(); row <= hi.y(); ++row) {
+    for (int col = lo.x(); col <= hi.x(); ++col) {
+      const Eigen::Vector2d c = surface_.CellCentre({col, row});
+      patch->top.push_back(static_cast<float>(surface_.TopAt(c.x(), c.y())));
+    }
+  }
+  return patch;
 }
 
 void Onboard::OnImu(const msgs::ImuSample& imu) {
@@ -176,6 +199,7 @@ void Onboard::OnStereo(const msgs::StereoFrame& frame) {
   if (flying && Due(frame.t, last_mapping_t_, options_.rates.mapping_rate)) {
     if (mapping_process_.Submit(frame.t, [this, depth, intrinsics = frame.intrinsics, T_W_C] {
           map_.Insert(depth, intrinsics, T_W_C);
+          surface_.Insert(depth, intrinsics, T_W_C);
           ++telemetry_.map_insertions;
         })) {
       last_mapping_t_ = frame.t;

@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <set>
 #include <vector>
@@ -10,6 +11,7 @@
 #include "autonomy/control/position_controller.h"
 #include "autonomy/estimation/state_estimator.h"
 #include "autonomy/mapping/occupancy_map.h"
+#include "autonomy/mapping/surface_map.h"
 #include "autonomy/mapping/tsdf_map.h"
 #include "autonomy/mission/mission.h"
 #include "autonomy/msgs/attitude_thrust_setpoint.h"
@@ -24,6 +26,7 @@
 #include "autonomy/onboard/delayed_process.h"
 #include "autonomy/onboard/onboard_options.h"
 #include "autonomy/perception/site_pipeline.h"
+#include "autonomy/planning/surface_patch.h"
 
 namespace lander::onboard {
 
@@ -114,6 +117,7 @@ class Onboard {
   const octomap::OcTree& octree() const { return map_.tree(); }
   // the operator's TSDF mesh (empty when options.build_mesh is off); ExtractMesh() for the .glb
   const mapping::TsdfMap& mesh() const { return mesh_; }
+  const mapping::SurfaceMap& surface() const { return surface_; }
   const estimation::StateEstimator& estimator() const { return estimator_; }
   const perception::SitePipeline& pipeline() const { return pipeline_; }
   const control::PositionController& controller() const { return controller_; }
@@ -124,6 +128,8 @@ class Onboard {
   // delivers every process output due by t, in the order they fall due
   void Advance(double t);
   void Detect(const perception::FrameInput& input, const msgs::StereoFrame& frame);
+  // a copy of the surface map's cells round a site, wide enough for the descent column
+  std::shared_ptr<const planning::SurfacePatch> SurfaceRound(const Eigen::Vector3d& site_W) const;
   void KeepFrame(ChoosingFrame frame);
   // the kept frame that best shows site id (nullptr when none is kept)
   const ChoosingFrame* FrameOfSite(int id, const std::optional<Eigen::Vector3d>& site_W) const;
@@ -134,6 +140,7 @@ class Onboard {
   estimation::StateEstimator estimator_;
   perception::SitePipeline pipeline_;
   mapping::OccupancyMap map_;
+  mapping::SurfaceMap surface_;
   mapping::TsdfMap mesh_;
   control::PositionController controller_;
   mission::Mission mission_;

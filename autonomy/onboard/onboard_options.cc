@@ -38,6 +38,7 @@ std::string OnboardOptions::Validate() const {
   if (std::string e = Nested("estimation", estimation.Validate()); !e.empty()) return e;
   if (std::string e = Nested("perception", perception.Validate()); !e.empty()) return e;
   if (std::string e = Nested("octomap", octomap.Validate()); !e.empty()) return e;
+  if (std::string e = Nested("surface", surface.Validate()); !e.empty()) return e;
   if (std::string e = Nested("rates", rates.Validate()); !e.empty()) return e;
   if (std::string e = Nested("mesh", mesh.Validate()); !e.empty()) return e;
   if (std::string e = Nested("planning", planning.Validate()); !e.empty()) return e;

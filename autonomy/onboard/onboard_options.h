@@ -5,6 +5,7 @@
 #include "autonomy/control/controller_options.h"
 #include "autonomy/estimation/state_estimator.h"
 #include "autonomy/mapping/occupancy_map.h"
+#include "autonomy/mapping/surface_map.h"
 #include "autonomy/mapping/tsdf_map.h"
 #include "autonomy/mission/mission_options.h"
 #include "autonomy/perception/presets.h"
@@ -61,6 +62,8 @@ struct OnboardOptions {
   estimation::StateEstimatorOptions estimation;
   perception::PerceptionOptions perception;  // the "sim" preset by default
   mapping::OccupancyMapOptions octomap;
+  // the fine top surface the final descent is checked on, fed with the OctoMap's frames
+  mapping::SurfaceMapOptions surface;
   FrameRates rates;
   planning::LandingPlannerOptions planning;
   control::ControllerOptions control;

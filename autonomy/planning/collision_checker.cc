@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/validation.h"
@@ -21,6 +22,9 @@ std::string CollisionOptions::Validate() const {
   }
   if (!IsPositive(motion_resolution)) {
     return FieldError("motion_resolution", motion_resolution, "must be > 0");
+  }
+  if (!IsNonNegative(descent_ground_clearance)) {
+    return FieldError("descent_ground_clearance", descent_ground_clearance, "must be >= 0");
   }
   if (!IsNonNegative(descent_margin) || descent_margin > safety_margin) {
     return FieldError("descent_margin", descent_margin, "must be in [0, safety_margin] m");
@@ -92,6 +96,7 @@ DescentCheck CollisionChecker::CheckDescent() const {
     check.message = "no goal set";
     return check;
   }
+  if (surface_ && CheckDescentOnSurface(&check)) return check;
   const OccupancyGrid& grid = *grid_;
   const double r = options_.DescentClearanceRadius();
   const double bottom = site_W_.z() + options_.ground_tolerance;
@@ -127,6 +132,44 @@ DescentCheck CollisionChecker::CheckDescent() const {
   }
   check.clear = true;
   return check;
+}
+
+bool CollisionChecker::CheckDescentOnSurface(DescentCheck* check) const {
+  const SurfacePatch& surface = *surface_;
+  const double r = options_.DescentClearanceRadius();
+  const double cell = surface.cell_size;
+  const Eigen::Vector2d site = site_W_.head<2>();
+  const Eigen::Vector2d lo = (site.array() - r - surface.origin_W.array()) / cell;
+  const Eigen::Vector2d hi = (site.array() + r - surface.origin_W.array()) / cell;
+  const double limit = site_W_.z() + options_.descent_ground_clearance;
+  // the highest cell of the column above the limit, if any: the one named
+  double worst = -std::numeric_limits<double>::infinity();
+  Eigen::Vector2d worst_W = Eigen::Vector2d::Zero();
+  for (int row = static_cast<int>(std::floor(lo.y())); row <= static_cast<int>(std::floor(hi.y()));
+       ++row) {
+    for (int col = static_cast<int>(std::floor(lo.x()));
+         col <= static_cast<int>(std::floor(hi.x())); ++col) {
+      const Eigen::Vector2d box_lo = surface.origin_W + cell * Eigen::Vector2d(col, row);
+      const Eigen::Vector2d box_hi = box_lo.array() + cell;
+      const Eigen::Vector2d gap =
+          (box_lo - site).cwiseMax(site - box_hi).cwiseMax(Eigen::Vector2d::Zero());
+      if (gap.norm() >= r) continue;
+      const float top = surface.At(col, row);
+      if (std::isnan(top)) return false;  // unseen: the grid decides
+      if (top > limit && top > worst) {
+        worst = top;
+        worst_W = 0.5 * (box_lo + box_hi);
+      }
+    }
+  }
+  check->clear = !(worst > limit);
+  if (!check->clear) {
+    std::ostringstream out;
+    out << "surface at (" << worst_W.x() << ", " << worst_W.y() << ", " << worst << ") m, "
+        << worst - site_W_.z() << " m above the site, within " << r << " m of the descent column";
+    check->message = out.str();
+  }
+  return true;
 }
 
 }  // namespace lander::planning

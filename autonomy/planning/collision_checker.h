@@ -5,6 +5,7 @@
 #include <string>
 
 #include "autonomy/planning/occupancy_grid.h"
+#include "autonomy/planning/surface_patch.h"
 
 namespace lander::planning {
 
@@ -27,6 +28,10 @@ struct CollisionOptions {
   // m, added to vehicle_radius round the vertical descent column, <= safety_margin: the slow
   // descent holds its position over the site far tighter than the approach tracks its polynomial
   double descent_margin = 0.15;
+  // m: on the fine surface (SurfacePatch), what stands at most this far above the site within the
+  // descent column passes under the airframe: the rotors are the landing gear's 0.25 m above the
+  // feet, and the detector has vouched for the footprint itself
+  double descent_ground_clearance = 0.15;
 
   std::string Validate() const;
   double ClearanceRadius() const { return vehicle_radius + safety_margin; }
@@ -53,9 +58,13 @@ class CollisionChecker {
   // every point of the straight segment: checked at most motion_resolution apart (the margin
   // covers the gaps), in longer steps where the distance transform proves the stretch clear
   bool IsMotionValid(const Eigen::Vector3d& a_W, const Eigen::Vector3d& b_W) const;
+  // the fine top surface round the goal (null: none). where it has seen every cell of the
+  // descent column, the column is checked on it instead of on the grid
+  void SetSurface(std::shared_ptr<const SurfacePatch> surface) { surface_ = std::move(surface); }
   // the descent column: a vertical cylinder of the descent clearance radius from the site (plus
   // the ground tolerance) up to that radius above the hover point, free of occupied and unknown
-  // cells
+  // cells; or, on a surface that saw all of it, no surface in it more than the descent ground
+  // clearance above the site
   DescentCheck CheckDescent() const;
 
   // m, distance from p_W to the nearest occupied cell (exact below max_distance)
@@ -66,8 +75,11 @@ class CollisionChecker {
 
  private:
   bool UnknownBlocks(const Eigen::Vector3d& p_W) const;
+  // the column on the surface; false when a cell of it is unseen (the grid decides then)
+  bool CheckDescentOnSurface(DescentCheck* check) const;
 
   std::shared_ptr<const OccupancyGrid> grid_;
+  std::shared_ptr<const SurfacePatch> surface_;
   CollisionOptions options_;
   bool has_goal_ = false;
   Eigen::Vector3d hover_W_ = Eigen::Vector3d::Zero();

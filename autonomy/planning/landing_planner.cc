@@ -287,7 +287,8 @@ bool HeightCannotHelp(LandingPlanStatus status) {
 }  // namespace
 
 LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& state,
-                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options) {
+                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options,
+                        std::shared_ptr<const SurfacePatch> surface) {
   const Clock::time_point begin = Clock::now();
   LandingPlan plan;
   if (std::string error = options.Validate(); !error.empty()) {
@@ -310,12 +311,12 @@ LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& s
   auto grid = std::make_shared<OccupancyGrid>(map, search_min.cwiseMin(site_W).array() - pad,
                                               search_max.array() + pad);
   CollisionChecker checker(grid, options.collision);
+  checker.SetSurface(std::move(surface));
 
   // the lowest height from which the vertical descent is free; should its approach fail, the
   // next ones at least a metre higher (above the obstacles the approach met)
-  const DescentStarts starts = FindDescentStarts(checker, site_W, options.hover_height,
-                                                 options.max_hover_height,
-                                                 options.hover_height_step);
+  const DescentStarts starts = FindDescentStarts(
+      checker, site_W, options.hover_height, options.max_hover_height, options.hover_height_step);
   if (starts.heights.empty()) {
     checker.SetGoal(plan.hover_W, site_W);
     if (!checker.IsStateValid(start_W)) {

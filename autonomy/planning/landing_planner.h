@@ -1,6 +1,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,8 @@ namespace lander::planning {
 // lowest from which the vertical descent is free in the map (descent_start.h): beside a parapet
 // or under unseen space a site may be reachable only by a descent from higher up
 struct LandingPlannerOptions {
-  double hover_height = 2.0;       // m above the site: the lowest height the descent may begin at
-  double max_hover_height = 6.0;   // m above the site: the highest, >= hover_height
+  double hover_height = 2.0;        // m above the site: the lowest height the descent may begin at
+  double max_hover_height = 6.0;    // m above the site: the highest, >= hover_height
   double hover_height_step = 0.25;  // m between the descent start heights tried
   // descent starts whose approach is planned (each at least 1 m above the last that failed)
   // before the plan fails
@@ -93,8 +94,11 @@ struct LandingPlan {
   LandingPlanSummary summary;
 };
 
-// plans from the estimate's position (and velocity) to the site: a point on the surface
+// plans from the estimate's position (and velocity) to the site: a point on the surface. surface,
+// when given, is the fine top surface round the site: the descent column is checked on it
+// where it saw the whole column (CollisionChecker::CheckDescent)
 LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& state,
-                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options);
+                        const Eigen::Vector3d& site_W, const LandingPlannerOptions& options,
+                        std::shared_ptr<const SurfacePatch> surface = nullptr);
 
 }  // namespace lander::planning

@@ -3,6 +3,7 @@
 lander_add_test(mapping_test LABEL mapping
   SOURCES
     occupancy_map_test.cc
+    surface_map_test.cc
     tsdf_map_test.cc
   DEPS lander::mapping lander::test_support assimp::assimp)
 

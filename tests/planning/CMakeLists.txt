@@ -1,6 +1,7 @@
 lander_add_test(planning_test LABEL planning
   SOURCES
     collision_checker_test.cc
+    descent_surface_test.cc
     landing_planner_test.cc
     minimum_snap_test.cc
     options_test.cc

@@ -1,0 +1,72 @@
+#pragma once
+
+// the top surface the downward camera saw, on a fine horizontal grid (2.5-D): what the final
+// descent needs and the 0.5 m planning OctoMap cannot give. a leaf of the OctoMap is occupied by
+// any point inside it, so beside a slab a 0.4 m block 0.7 m from the site blocks a 0.65 m descent
+// column (its leaf's box reaches into it) and a 5 cm brick counts as a leaf 0.5 m tall. a camera
+// looking down sees the top of whatever stands in a column, overhangs included, so the highest
+// surface per cell is all the descent column needs.
+//
+// each cell keeps the highest per-frame mean height of the points that fell into it: the mean of
+// one frame averages depth noise over the cell's points, the maximum over frames keeps the top
+// of a piece seen from the side in one frame and from above in the next.
+
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "autonomy/msgs/stereo_frame.h"
+
+namespace lander::mapping {
+
+struct SurfaceMapOptions {
+  double cell_size = 0.1;   // m, edge of a cell (the operator mesh's 0.1 m)
+  int pixel_stride = 2;     // use every n-th pixel in rows and columns
+  double min_range = 0.05;  // m, nearer depth is ignored (the stereo camera's d_min)
+  double max_range = 20.0;  // m, farther depth is ignored (d_max)
+
+  std::string Validate() const;
+};
+
+class SurfaceMap {
+ public:
+  // throws std::invalid_argument naming the field of invalid options
+  explicit SurfaceMap(const SurfaceMapOptions& options);
+
+  // back-projects a planar depth image (m, CV_32F, NaN invalid) through the intrinsics into W
+  // with T_W_C and raises each cell it hits to the frame's mean height there. returns the points
+  // used (0 for an image of another type)
+  int Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& intrinsics,
+             const Eigen::Isometry3d& T_W_C);
+
+  // m, W z of the top surface of the cell holding (x, y); NaN where no point has fallen
+  double TopAt(double x, double y) const;
+  // the cell holding (x, y): its index and its centre
+  Eigen::Vector2i CellOf(double x, double y) const;
+  Eigen::Vector2d CellCentre(const Eigen::Vector2i& cell) const;
+
+  std::size_t cells_seen() const { return cells_seen_; }
+  std::size_t memory_bytes() const;  // the allocated blocks
+  const SurfaceMapOptions& options() const { return options_; }
+
+ private:
+  static constexpr int kBlock = 16;  // cells along a block's edge (the unit of allocation)
+  struct Block {
+    float top[kBlock * kBlock];
+  };
+  static int64_t BlockKey(int bx, int by);
+  float* CellTop(const Eigen::Vector2i& cell, bool allocate);
+  const float* CellTop(const Eigen::Vector2i& cell) const;
+
+  SurfaceMapOptions options_;
+  std::unordered_map<int64_t, Block> blocks_;
+  std::size_t cells_seen_ = 0;
+  // one frame's sums per cell, kept between frames to reuse the allocation
+  std::unordered_map<int64_t, std::pair<double, int>> frame_;
+};
+
+}  // namespace lander::mapping

@@ -1,0 +1,113 @@
+// the fine top surface (mapping/surface_map.h) on an analytic scene: the ground z = 0 and a box
+// whose top stands 1.8 m up, seen by a downward camera. its faces lie on cell boundaries (the
+// 0.1 m grid), so every cell is on the top, on the ground or unseen
+#include "autonomy/mapping/surface_map.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "tests/support/ray_caster.h"
+
+namespace lander::mapping {
+namespace {
+
+const test_support::Box kBox{{2.1, -0.9, 0.0}, {3.9, 0.9, 1.8}};
+
+msgs::CameraIntrinsics Intrinsics() {
+  msgs::CameraIntrinsics K;
+  K.width = 160;
+  K.height = 120;
+  K.fx = K.fy = 104.0;
+  K.cx = 79.5;
+  K.cy = 59.5;
+  return K;
+}
+
+// a downward camera at p_W (image top towards +x)
+Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.linear().col(0) = -Eigen::Vector3d::UnitY();
+  T.linear().col(1) = -Eigen::Vector3d::UnitX();
+  T.linear().col(2) = -Eigen::Vector3d::UnitZ();
+  T.translation() = p_W;
+  return T;
+}
+
+// every pixel: this small camera's pixel spans 6 cm of the box's top at 6.2 m, so every second
+// one would leave cells without a point
+SurfaceMapOptions EveryPixel() {
+  SurfaceMapOptions options;
+  options.pixel_stride = 1;
+  return options;
+}
+
+void See(SurfaceMap& map, const Eigen::Vector3d& camera_W) {
+  test_support::Scene scene = test_support::Ground();
+  scene.boxes.push_back(kBox);
+  const Eigen::Isometry3d T = DownwardCamera(camera_W);
+  ASSERT_GT(map.Insert(test_support::RenderDepth(scene, Intrinsics(), T), Intrinsics(), T), 0);
+}
+
+TEST(SurfaceMap, DefaultOptionsAreValidAndBadOnesNamed) {
+  EXPECT_EQ(SurfaceMapOptions{}.Validate(), "");
+  SurfaceMapOptions o;
+  o.cell_size = 0.0;
+  EXPECT_NE(o.Validate().find("cell_size"), std::string::npos);
+  o = SurfaceMapOptions{};
+  o.pixel_stride = 0;
+  EXPECT_NE(o.Validate().find("pixel_stride"), std::string::npos);
+  o = SurfaceMapOptions{};
+  o.max_range = o.min_range;
+  EXPECT_NE(o.Validate().find("max_range"), std::string::npos);
+  EXPECT_THROW(SurfaceMap{o}, std::invalid_argument);
+}
+
+TEST(SurfaceMap, ACellHoldsTheHeightOfTheSurfaceUnderIt) {
+  SurfaceMap map{EveryPixel()};
+  See(map, {3.0, 0.0, 8.0});
+  // the box's top, clear of its edges, and the ground beside its long sides
+  for (double x = 2.25; x < 3.8; x += 0.1) {
+    for (double y = -0.75; y < 0.8; y += 0.1)
+      EXPECT_NEAR(map.TopAt(x, y), 1.8, 1e-5) << x << " " << y;
+  }
+  for (double x = 2.25; x < 3.8; x += 0.1) {
+    EXPECT_NEAR(map.TopAt(x, 2.55), 0.0, 1e-5) << x;
+    EXPECT_NEAR(map.TopAt(x, -2.55), 0.0, 1e-5) << x;
+  }
+  // out of the view (+-3.6 m of ground across x at 8 m) and in the box's shadow: unseen
+  EXPECT_TRUE(std::isnan(map.TopAt(3.0, 8.0)));
+  EXPECT_TRUE(std::isnan(map.TopAt(3.0, 0.95)));
+  EXPECT_TRUE(std::isnan(map.TopAt(-3.0, 0.0)));
+  EXPECT_GT(map.cells_seen(), 1000u);
+  EXPECT_GT(map.memory_bytes(), 0u);
+}
+
+TEST(SurfaceMap, AnotherViewFillsTheShadowAndALowerOneKeepsTheTop) {
+  SurfaceMap map{EveryPixel()};
+  See(map, {3.0, 0.0, 8.0});
+  // from beside the box the ground its top hid from above is seen (up to y = 1.16 m); the cell
+  // at the +y face (y = 0.9 m) holds that face's points too, so the one beyond it is checked
+  ASSERT_TRUE(std::isnan(map.TopAt(3.0, 1.05)));
+  See(map, {3.0, 3.0, 8.0});
+  EXPECT_NEAR(map.TopAt(3.0, 1.05), 0.0, 1e-5);
+  // a view of the ground alone over the same cells (depth 8 m everywhere) keeps the top: a cell
+  // holds the highest surface seen in it
+  const Eigen::Isometry3d T = DownwardCamera({3.0, 0.0, 8.0});
+  ASSERT_GT(map.Insert(test_support::RenderDepth(test_support::Ground(), Intrinsics(), T),
+                       Intrinsics(), T),
+            0);
+  for (double x = 2.25; x < 3.8; x += 0.1) EXPECT_NEAR(map.TopAt(x, 0.0), 1.8, 1e-5) << x;
+}
+
+TEST(SurfaceMap, DepthBeyondTheRangeIsNotUsed) {
+  SurfaceMapOptions options = EveryPixel();
+  options.max_range = 7.0;  // the ground is 8 m below the camera, the box's top 6.2 m
+  SurfaceMap map{options};
+  See(map, {3.0, 0.0, 8.0});
+  EXPECT_NEAR(map.TopAt(3.0, 0.0), 1.8, 1e-5);
+  EXPECT_TRUE(std::isnan(map.TopAt(3.0, 2.55)));
+}
+
+}  // namespace
+}  // namespace lander::mapping
