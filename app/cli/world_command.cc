@@ -139,10 +139,10 @@ Command AddWorldCommand(CLI::App& app) {
       "world",
       "generate a rubble world (or one around an imported mesh) and write world.xml with its "
       "assets, ground-truth height and safety maps, a top-down preview and one stereo frame");
-  world
-      ->add_option("--preset", args->preset,
-                   "world preset: collapsed_block, rubble_field, flat_control")
-      ->capture_default_str();
+  std::string presets;
+  for (const std::string& name : worlds::PresetNames())
+    presets += (presets.empty() ? "" : ", ") + name;
+  world->add_option("--preset", args->preset, "world preset: " + presets)->capture_default_str();
   world->add_option(
       "--mesh", args->mesh,
       "import this mesh (obj, ply, stl, gltf/glb, 3ds, ... anything assimp reads) as the "

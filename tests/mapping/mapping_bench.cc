@@ -1,4 +1,5 @@
-// speed of the maps per 640x480 frame: the planning OctoMap and the operator's TSDF, fed the
+// speed of the maps per 640x480 frame: the planning OctoMap, the descent's top surface and the
+// operator's TSDF, fed the
 // ground-truth depth of the collapsed_block preset from 10 m, the camera moving 2.5 cm a frame
 // (0.5 m/s at 20 Hz, the paper's survey) so that the maps are in their steady state.
 #include <benchmark/benchmark.h>
@@ -6,6 +7,7 @@
 #include <vector>
 
 #include "autonomy/mapping/occupancy_map.h"
+#include "autonomy/mapping/surface_map.h"
 #include "autonomy/mapping/tsdf_map.h"
 #include "tests/render/test_scene.h"
 #include "tests/support/survey.h"
@@ -48,6 +50,23 @@ void BM_OctomapInsert(benchmark::State& state) {
 }
 BENCHMARK(BM_OctomapInsert)
     ->Name("Mapping/OctomapInsert")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+void BM_SurfaceInsert(benchmark::State& state) {
+  const BenchSurvey& s = Frames();
+  SurfaceMap map{SurfaceMapOptions{}};
+  std::size_t i = 0, points = 0;
+  for (auto _ : state) {
+    const test_support::PosedFrame& f = s.frames[i++ % s.frames.size()];
+    points += map.Insert(f.depth, s.intrinsics, f.T_W_C);
+  }
+  state.counters["points"] = static_cast<double>(points) / state.iterations();
+  state.counters["cells"] = static_cast<double>(map.cells_seen());
+  state.counters["MB"] = map.memory_bytes() / 1e6;
+}
+BENCHMARK(BM_SurfaceInsert)
+    ->Name("Mapping/SurfaceInsert")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
