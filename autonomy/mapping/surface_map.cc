@@ -1,6 +1,5 @@
 #include "autonomy/mapping/surface_map.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -8,10 +7,6 @@
 
 namespace lander::mapping {
 namespace {
-
-int64_t PairKey(int a, int b) {
-  return (static_cast<int64_t>(a) << 32) | static_cast<int64_t>(static_cast<uint32_t>(b));
-}
 
 // floor division: cell -1 is in block -1
 int FloorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -31,7 +26,9 @@ std::string SurfaceMapOptions::Validate() const {
 SurfaceMap::SurfaceMap(const SurfaceMapOptions& options)
     : options_(ValidOrThrow(options, "SurfaceMapOptions")) {}
 
-int64_t SurfaceMap::BlockKey(int bx, int by) { return PairKey(bx, by); }
+int64_t SurfaceMap::BlockKey(int bx, int by) {
+  return (static_cast<int64_t>(bx) << 32) | static_cast<int64_t>(static_cast<uint32_t>(by));
+}
 
 Eigen::Vector2i SurfaceMap::CellOf(double x, double y) const {
   return {static_cast<int>(std::floor(x / options_.cell_size)),
@@ -42,26 +39,23 @@ Eigen::Vector2d SurfaceMap::CellCentre(const Eigen::Vector2i& cell) const {
   return (cell.cast<double>().array() + 0.5) * options_.cell_size;
 }
 
-float* SurfaceMap::CellTop(const Eigen::Vector2i& cell, bool allocate) {
+SurfaceMap::Cell* SurfaceMap::FindCell(const Eigen::Vector2i& cell, bool allocate) {
   const int bx = FloorDiv(cell.x(), kBlock), by = FloorDiv(cell.y(), kBlock);
   auto it = blocks_.find(BlockKey(bx, by));
   if (it == blocks_.end()) {
     if (!allocate) return nullptr;
-    Block block;
-    std::fill(std::begin(block.top), std::end(block.top), std::numeric_limits<float>::quiet_NaN());
-    it = blocks_.emplace(BlockKey(bx, by), block).first;
+    it = blocks_.emplace(BlockKey(bx, by), Block{}).first;
   }
-  return &it->second.top[(cell.y() - by * kBlock) * kBlock + (cell.x() - bx * kBlock)];
+  return &it->second.cells[(cell.y() - by * kBlock) * kBlock + (cell.x() - bx * kBlock)];
 }
 
-const float* SurfaceMap::CellTop(const Eigen::Vector2i& cell) const {
-  return const_cast<SurfaceMap*>(this)->CellTop(cell, /*allocate=*/false);
+const SurfaceMap::Cell* SurfaceMap::FindCell(const Eigen::Vector2i& cell) const {
+  return const_cast<SurfaceMap*>(this)->FindCell(cell, /*allocate=*/false);
 }
 
 int SurfaceMap::Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& K,
                        const Eigen::Isometry3d& T_W_C) {
   if (depth.empty() || depth.type() != CV_32F) return 0;
-  frame_.clear();
   int used = 0;
   const int stride = options_.pixel_stride;
   for (int v = 0; v < depth.rows; v += stride) {
@@ -71,32 +65,19 @@ int SurfaceMap::Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& K,
       if (!std::isfinite(z) || z < options_.min_range || z > options_.max_range) continue;
       const Eigen::Vector3d p_W =
           T_W_C * Eigen::Vector3d((u - K.cx) * z / K.fx, (v - K.cy) * z / K.fy, z);
-      const Eigen::Vector2i cell = CellOf(p_W.x(), p_W.y());
-      auto& [sum, count] = frame_[PairKey(cell.x(), cell.y())];
-      sum += p_W.z();
-      ++count;
+      Cell& cell = *FindCell(CellOf(p_W.x(), p_W.y()), /*allocate=*/true);
+      if (cell.points == 0) ++cells_seen_;
+      ++cell.points;
+      cell.mean_z += static_cast<float>((p_W.z() - cell.mean_z) / cell.points);
       ++used;
-    }
-  }
-  // the maximum is the same whatever order the cells come in
-  for (const auto& [key, acc] : frame_) {
-    const Eigen::Vector2i cell(static_cast<int32_t>(key >> 32),
-                               static_cast<int32_t>(static_cast<uint32_t>(key)));
-    float* top = CellTop(cell, /*allocate=*/true);
-    const float mean = static_cast<float>(acc.first / acc.second);
-    if (std::isnan(*top)) {
-      ++cells_seen_;
-      *top = mean;
-    } else {
-      *top = std::max(*top, mean);
     }
   }
   return used;
 }
 
 double SurfaceMap::TopAt(double x, double y) const {
-  const float* top = CellTop(CellOf(x, y));
-  return top ? *top : std::numeric_limits<double>::quiet_NaN();
+  const Cell* cell = FindCell(CellOf(x, y));
+  return cell && cell->points > 0 ? cell->mean_z : std::numeric_limits<double>::quiet_NaN();
 }
 
 std::size_t SurfaceMap::memory_bytes() const { return blocks_.size() * sizeof(Block); }

@@ -4,12 +4,14 @@
 // descent needs and the 0.5 m planning OctoMap cannot give. a leaf of the OctoMap is occupied by
 // any point inside it, so beside a slab a 0.4 m block 0.7 m from the site blocks a 0.65 m descent
 // column (its leaf's box reaches into it) and a 5 cm brick counts as a leaf 0.5 m tall. a camera
-// looking down sees the top of whatever stands in a column, overhangs included, so the highest
-// surface per cell is all the descent column needs.
+// looking down sees the top of whatever stands in a column, overhangs included, so the surface
+// per cell is what the descent column needs.
 //
-// each cell keeps the highest per-frame mean height of the points that fell into it: the mean of
-// one frame averages depth noise over the cell's points, the maximum over frames keeps the top
-// of a piece seen from the side in one frame and from above in the next.
+// each cell keeps the mean height of every point that fell into it: depth noise averages out
+// over the frames (the highest point, or the highest per-frame mean, climbs with the noise's
+// tail: 0.6 m over a flat pad on the gt_noise depth of a 12 m survey). a cell a vertical face
+// passes through holds the face's points too and sits between its top and its foot; the cell
+// next to it on the top holds the top, so an obstacle is found at most one cell farther out.
 
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -17,7 +19,6 @@
 #include <opencv2/core/mat.hpp>
 #include <string>
 #include <unordered_map>
-#include <vector>
 
 #include "autonomy/msgs/stereo_frame.h"
 
@@ -38,12 +39,12 @@ class SurfaceMap {
   explicit SurfaceMap(const SurfaceMapOptions& options);
 
   // back-projects a planar depth image (m, CV_32F, NaN invalid) through the intrinsics into W
-  // with T_W_C and raises each cell it hits to the frame's mean height there. returns the points
-  // used (0 for an image of another type)
+  // with T_W_C and adds each point to the mean of the cell it falls in. returns the points used
+  // (0 for an image of another type)
   int Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& intrinsics,
              const Eigen::Isometry3d& T_W_C);
 
-  // m, W z of the top surface of the cell holding (x, y); NaN where no point has fallen
+  // m, W z of the surface in the cell holding (x, y): the mean of its points; NaN where none fell
   double TopAt(double x, double y) const;
   // the cell holding (x, y): its index and its centre
   Eigen::Vector2i CellOf(double x, double y) const;
@@ -55,18 +56,20 @@ class SurfaceMap {
 
  private:
   static constexpr int kBlock = 16;  // cells along a block's edge (the unit of allocation)
+  struct Cell {
+    float mean_z = 0.0f;  // m
+    uint32_t points = 0;
+  };
   struct Block {
-    float top[kBlock * kBlock];
+    Cell cells[kBlock * kBlock];
   };
   static int64_t BlockKey(int bx, int by);
-  float* CellTop(const Eigen::Vector2i& cell, bool allocate);
-  const float* CellTop(const Eigen::Vector2i& cell) const;
+  Cell* FindCell(const Eigen::Vector2i& cell, bool allocate);
+  const Cell* FindCell(const Eigen::Vector2i& cell) const;
 
   SurfaceMapOptions options_;
   std::unordered_map<int64_t, Block> blocks_;
   std::size_t cells_seen_ = 0;
-  // one frame's sums per cell, kept between frames to reuse the allocation
-  std::unordered_map<int64_t, std::pair<double, int>> frame_;
 };
 
 }  // namespace lander::mapping

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "tests/support/ray_caster.h"
 
@@ -83,7 +84,7 @@ TEST(SurfaceMap, ACellHoldsTheHeightOfTheSurfaceUnderIt) {
   EXPECT_GT(map.memory_bytes(), 0u);
 }
 
-TEST(SurfaceMap, AnotherViewFillsTheShadowAndALowerOneKeepsTheTop) {
+TEST(SurfaceMap, AnotherViewFillsTheShadowAndKeepsTheTop) {
   SurfaceMap map{EveryPixel()};
   See(map, {3.0, 0.0, 8.0});
   // from beside the box the ground its top hid from above is seen (up to y = 1.16 m); the cell
@@ -91,13 +92,29 @@ TEST(SurfaceMap, AnotherViewFillsTheShadowAndALowerOneKeepsTheTop) {
   ASSERT_TRUE(std::isnan(map.TopAt(3.0, 1.05)));
   See(map, {3.0, 3.0, 8.0});
   EXPECT_NEAR(map.TopAt(3.0, 1.05), 0.0, 1e-5);
-  // a view of the ground alone over the same cells (depth 8 m everywhere) keeps the top: a cell
-  // holds the highest surface seen in it
-  const Eigen::Isometry3d T = DownwardCamera({3.0, 0.0, 8.0});
-  ASSERT_GT(map.Insert(test_support::RenderDepth(test_support::Ground(), Intrinsics(), T),
-                       Intrinsics(), T),
-            0);
   for (double x = 2.25; x < 3.8; x += 0.1) EXPECT_NEAR(map.TopAt(x, 0.0), 1.8, 1e-5) << x;
+}
+
+TEST(SurfaceMap, DepthNoiseAveragesOutOverTheFrames) {
+  // 50 views with 0.1 m of gaussian noise on every depth: a cell's mean over at least one point
+  // a frame is within 4 sigma / sqrt(50) = 0.057 m of the truth
+  test_support::Scene scene = test_support::Ground();
+  scene.boxes.push_back(kBox);
+  const Eigen::Isometry3d T = DownwardCamera({3.0, 0.0, 8.0});
+  const cv::Mat exact = test_support::RenderDepth(scene, Intrinsics(), T);
+  SurfaceMap map{EveryPixel()};
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 0.1f);
+  for (int frame = 0; frame < 50; ++frame) {
+    cv::Mat depth = exact.clone();
+    for (auto it = depth.begin<float>(); it != depth.end<float>(); ++it) *it += noise(rng);
+    map.Insert(depth, Intrinsics(), T);
+  }
+  for (double x = 2.25; x < 3.8; x += 0.1) {
+    for (double y = -0.75; y < 0.8; y += 0.1)
+      EXPECT_NEAR(map.TopAt(x, y), 1.8, 0.057) << x << " " << y;
+    EXPECT_NEAR(map.TopAt(x, 2.55), 0.0, 0.057) << x;
+  }
 }
 
 TEST(SurfaceMap, DepthBeyondTheRangeIsNotUsed) {
