@@ -75,8 +75,8 @@ int SurfaceMap::Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& K,
   return used;
 }
 
-double SurfaceMap::TopAt(double x, double y) const {
-  const Cell* cell = FindCell(CellOf(x, y));
+double SurfaceMap::TopOf(const Eigen::Vector2i& index) const {
+  const Cell* cell = FindCell(index);
   return cell && cell->points > 0 ? cell->mean_z : std::numeric_limits<double>::quiet_NaN();
 }
 

@@ -45,7 +45,8 @@ class SurfaceMap {
              const Eigen::Isometry3d& T_W_C);
 
   // m, W z of the surface in the cell holding (x, y): the mean of its points; NaN where none fell
-  double TopAt(double x, double y) const;
+  double TopAt(double x, double y) const { return TopOf(CellOf(x, y)); }
+  double TopOf(const Eigen::Vector2i& cell) const;  // the same for a cell
   // the cell holding (x, y): its index and its centre
   Eigen::Vector2i CellOf(double x, double y) const;
   Eigen::Vector2d CellCentre(const Eigen::Vector2i& cell) const;

@@ -98,8 +98,7 @@ std::shared_ptr<const planning::SurfacePatch> Onboard::SurfaceRound(
   patch->top.reserve(static_cast<size_t>(patch->cols) * patch->rows);
   for (int row = lo.y(); row <= hi.y(); ++row) {
     for (int col = lo.x(); col <= hi.x(); ++col) {
-      const Eigen::Vector2d c = surface_.CellCentre({col, row});
-      patch->top.push_back(static_cast<float>(surface_.TopAt(c.x(), c.y())));
+      patch->top.push_back(static_cast<float>(surface_.TopOf({col, row})));
     }
   }
   return patch;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 
+#include "tests/support/camera_poses.h"
 #include "tests/support/ray_caster.h"
 
 namespace lander::mapping {
@@ -25,16 +26,6 @@ msgs::CameraIntrinsics Intrinsics() {
   return K;
 }
 
-// a downward camera at p_W (image top towards +x)
-Eigen::Isometry3d DownwardCamera(const Eigen::Vector3d& p_W) {
-  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  T.linear().col(0) = -Eigen::Vector3d::UnitY();
-  T.linear().col(1) = -Eigen::Vector3d::UnitX();
-  T.linear().col(2) = -Eigen::Vector3d::UnitZ();
-  T.translation() = p_W;
-  return T;
-}
-
 // every pixel: this small camera's pixel spans 6 cm of the box's top at 6.2 m, so every second
 // one would leave cells without a point
 SurfaceMapOptions EveryPixel() {
@@ -46,7 +37,7 @@ SurfaceMapOptions EveryPixel() {
 void See(SurfaceMap& map, const Eigen::Vector3d& camera_W) {
   test_support::Scene scene = test_support::Ground();
   scene.boxes.push_back(kBox);
-  const Eigen::Isometry3d T = DownwardCamera(camera_W);
+  const Eigen::Isometry3d T = test_support::LookingDown(camera_W);
   ASSERT_GT(map.Insert(test_support::RenderDepth(scene, Intrinsics(), T), Intrinsics(), T), 0);
 }
 
@@ -76,10 +67,10 @@ TEST(SurfaceMap, ACellHoldsTheHeightOfTheSurfaceUnderIt) {
     EXPECT_NEAR(map.TopAt(x, 2.55), 0.0, 1e-5) << x;
     EXPECT_NEAR(map.TopAt(x, -2.55), 0.0, 1e-5) << x;
   }
-  // out of the view (+-3.6 m of ground across x at 8 m) and in the box's shadow: unseen
+  // out of the view (ground x 3 +- 6.2 m, y +- 4.6 m at 8 m) and in the box's shadow: unseen
   EXPECT_TRUE(std::isnan(map.TopAt(3.0, 8.0)));
   EXPECT_TRUE(std::isnan(map.TopAt(3.0, 0.95)));
-  EXPECT_TRUE(std::isnan(map.TopAt(-3.0, 0.0)));
+  EXPECT_TRUE(std::isnan(map.TopAt(-4.0, 0.0)));
   EXPECT_GT(map.cells_seen(), 1000u);
   EXPECT_GT(map.memory_bytes(), 0u);
 }
@@ -100,7 +91,7 @@ TEST(SurfaceMap, DepthNoiseAveragesOutOverTheFrames) {
   // a frame is within 4 sigma / sqrt(50) = 0.057 m of the truth
   test_support::Scene scene = test_support::Ground();
   scene.boxes.push_back(kBox);
-  const Eigen::Isometry3d T = DownwardCamera({3.0, 0.0, 8.0});
+  const Eigen::Isometry3d T = test_support::LookingDown({3.0, 0.0, 8.0});
   const cv::Mat exact = test_support::RenderDepth(scene, Intrinsics(), T);
   SurfaceMap map{EveryPixel()};
   std::mt19937 rng(7);
