@@ -4,14 +4,21 @@
 
 namespace lander::perception {
 
-// PX4-Avoidance's safe_landing_planner (the baseline). defaults are PX4's, from
+// PX4-Avoidance's safe_landing_planner (the baseline). defaults are PX4's (n_points_threshold
+// excepted: it counts pixels, so it is scaled to this testbed's camera), from
 // safe_landing_planner/cfg/safe_landing_planner_node.cfg (grid, cells, thresholds, smoothing) and
 // safe_landing_planner/cfg/waypoint_generator_node.cfg (can-land hysteresis).
 struct Px4DetectorOptions {
   // safe_landing_planner_node.cfg
   double grid_size = 10.0;  // m, side of the square grid centred on the vehicle ("grid_size")
   double cell_size = 0.25;  // m ("cell_size")
-  double n_points_threshold = 100.0;  // points a cell needs this frame ("n_points_threshold")
+  // points a cell needs this frame ("n_points_threshold"). PX4 ships 100, for its depth camera
+  // at its loiter height. a 0.25 m cell holds (0.25 fy / range)^2 points; with this testbed's
+  // 640x480, 60 deg camera (fy 416 px) that is 100 only nearer than 10.4 m, so at the hard
+  // suite's 12 m survey PX4's value judged no cell of the street and the baseline's site list
+  // held the launch point alone. 25 is what a cell holds at 20.8 m, just past max_depth: every
+  // cell in range is judged, as PX4's cells are at its height
+  double n_points_threshold = 25.0;
   double std_dev_threshold =
       0.2;                 // m, largest std dev of z in a landable cell ("std_dev_threshold")
   int smoothing_size = 5;  // cells: 2 s + 1 neighbourhood ("smoothing_size")

@@ -10,7 +10,7 @@
 namespace lander::perception {
 namespace {
 
-// PX4's n_points_threshold of 100 points a 0.25 m cell wants a dense cloud: 640x480 at 6 m
+// the testbed's camera: 640x480, 60 deg vertical field of view
 FrameInput Frame(const test_support::Scene& scene, const Eigen::Vector3d& camera_p_W) {
   return test_support::SceneFrame(scene, msgs::CameraIntrinsics::FromFovy(640, 480, 60.0),
                                   test_support::LookingDown(camera_p_W));
@@ -30,6 +30,21 @@ TEST(Px4Detector, FlatPlaneIsLandable) {
     under_vehicle |= std::hypot(s.p_W.x() - 0.1, s.p_W.y() + 0.2) < 0.25;
   }
   EXPECT_TRUE(under_vehicle);
+}
+
+// a 0.25 m cell at range r holds (0.25 fy / r)^2 points: at the hard suite's 12 m survey 75 of
+// them, fewer than PX4's own 100 (which judged no cell there), more than the 25 the baseline needs
+TEST(Px4Detector, AFlatPlaneAtTheSurveyAltitudeIsLandable) {
+  const test_support::Scene plane{{test_support::Plane{}}, {}, {}};
+  Px4Detector detector;
+  const FrameResult r = detector.Detect(Frame(plane, {0.0, 0.0, 12.0}));
+  ASSERT_EQ(r.status, FrameStatus::kOk) << r.message;
+  EXPECT_FALSE(r.dense.empty());
+
+  Px4DetectorOptions px4_own;
+  px4_own.n_points_threshold = 100.0;
+  Px4Detector as_shipped_by_px4(px4_own);
+  EXPECT_TRUE(as_shipped_by_px4.Detect(Frame(plane, {0.0, 0.0, 12.0})).dense.empty());
 }
 
 TEST(Px4Detector, RubbleLikeRandomSurfaceIsNot) {
