@@ -1,7 +1,9 @@
-# tilted slabs: a heap whose slabs lie tilted between 10 and 25 deg (a quarter of them level).
+# tilted slabs: a heap whose slabs lie tilted between 10 and 25 deg (one in ten level).
 # each tilted slab is a clean plane, smooth to any flatness or roughness test, and often the
 # highest thing on the heap; only a slope test tells it from a landing site (a detector without
 # one lands on it and tilts over or slides). the operator designates the pile.
+# one in ten, not a quarter: with a quarter level, a stack with every slope test off still found a
+# level slab in the top height band on 16 of 20 seeds, so the scenario could not tell it apart.
 name: tilted_slabs
 description: hard suite - a heap of slabs tilted 10 to 25 deg (gt depth)
 seed: 1
@@ -18,7 +20,7 @@ world:
   pile_slab_density: 16
   pile_slab_size_min: 2.0
   pile_slab_size_max: 4.0
-  pile_level_fraction: 0.25
+  pile_level_fraction: 0.1
   pile_slab_tilt_min_deg: 10
   pile_slab_tilt_max_deg: 25
   pile_block_density: 20
