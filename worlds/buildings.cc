@@ -93,6 +93,38 @@ void AddStoreyStumps(Layout& layout, RandomStream& rng, const WorldSpec& spec,
 
 // a building still standing: its body up to a flat roof, parapets along the roof's edges (one
 // side may have fallen), debris on the roof
+// pieces per 100 m^2 of a rectangle of these half-sides
+int PieceCount(double density, const Eigen::Vector2d& half) {
+  return static_cast<int>(std::lround(density * 4.0 * half.x() * half.y() / 100.0));
+}
+
+// debris fallen onto a flat top (a roof, a top slab): pieces up to 1 m anywhere in the rectangle
+// of half-sides inner round centre, dropped from drop_z onto what is below them
+void DropDebrisOn(Layout& layout, RandomStream& rng, const WorldSpec& spec, int pieces,
+                  const Eigen::Vector2d& centre, double yaw, const Eigen::Vector2d& inner,
+                  double drop_z, const std::string& name, int structure) {
+  const Eigen::Rotation2Dd R(yaw);
+  const double size_max = std::min(spec.debris_size_max, 1.0);
+  const double size_min = std::min(spec.debris_size_min, size_max);
+  for (int i = 0; i < pieces; ++i) {
+    const double size = LogBetween(rng, size_min, size_max);
+    const Eigen::Vector3d half =
+        0.5 * size * Eigen::Vector3d(1, Between(rng, 0.4, 1), Between(rng, 0.2, 0.6));
+    const Eigen::Vector2d xy =
+        centre +
+        R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
+                            Between(rng, -1, 1) * (inner.y() - half.x()));  // any way round
+    const Eigen::Quaterniond q = PieceAttitude(rng);
+    const std::string piece = name + std::to_string(i);
+    const Eigen::Vector3d start(xy.x(), xy.y(), drop_z);
+    std::vector<Solid> solid{Chance(rng, 0.5)
+                                 ? BoxSolid(piece, start, q, half, materials::kRubble)
+                                 : PolytopeSolid(layout.scene(), piece, start, q,
+                                                 ChippedBox(rng, half), materials::kConcrete)};
+    layout.Drop(solid, structure);
+  }
+}
+
 void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spec,
                          const Footprint& f, const std::string& name, int structure) {
   const Eigen::Rotation2Dd R(f.yaw);
@@ -130,29 +162,8 @@ void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spe
                  structure);
   }
   // debris fallen on the roof, within the parapets
-  const Eigen::Vector2d inner = f.half - Eigen::Vector2d::Constant(t + 0.2);
-  const int pieces = static_cast<int>(
-      std::lround(spec.roof_debris_density * 4.0 * f.half.x() * f.half.y() / 100.0));
-  const double size_max = std::min(spec.debris_size_max, 1.0);
-  const double size_min = std::min(spec.debris_size_min, size_max);
-  for (int i = 0; i < pieces; ++i) {
-    const double size = LogBetween(rng, size_min, size_max);
-    const Eigen::Vector3d half =
-        0.5 * size * Eigen::Vector3d(1, Between(rng, 0.4, 1), Between(rng, 0.2, 0.6));
-    const Eigen::Vector2d xy =
-        f.centre +
-        R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
-                            Between(rng, -1, 1) * (inner.y() - half.x()));  // any way round
-    const Eigen::Quaterniond q = PieceAttitude(rng);
-    const std::string piece = name + "_roof" + std::to_string(i);
-    std::vector<Solid> solid{Chance(rng, 0.5)
-                                 ? BoxSolid(piece, Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q,
-                                            half, materials::kRubble)
-                                 : PolytopeSolid(layout.scene(), piece,
-                                                 Eigen::Vector3d(xy.x(), xy.y(), roof + 10.0), q,
-                                                 ChippedBox(rng, half), materials::kConcrete)};
-    layout.Drop(solid, structure);
-  }
+  DropDebrisOn(layout, rng, spec, PieceCount(spec.roof_debris_density, f.half), f.centre, f.yaw,
+               f.half - Eigen::Vector2d::Constant(t + 0.2), roof + 10.0, name + "_roof", structure);
 }
 
 }  // namespace
@@ -162,6 +173,8 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
   // the stumps of crushed storeys draw from their own stream: storey_height changes the heights
   // of the slabs, never where the buildings stand or how many of them fit
   RandomStream storey_rng(spec.seed, "worlds/buildings/storeys");
+  // and so does the debris on the top slabs
+  RandomStream slab_debris_rng(spec.seed, "worlds/buildings/slab_debris");
   std::vector<Footprint> out;
   for (int b = 0; b < spec.building_count; ++b) {
     Footprint f;
@@ -203,6 +216,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
     // flat with probability flat_slab_fraction; sometimes broken in two along a fold
     const int slabs = IntBetween(rng, 1, spec.slab_count_max);
     const Eigen::Vector2d inner = f.half - Eigen::Vector2d::Constant(spec.wall_thickness + 0.1);
+    Eigen::Vector2d top_centre, top_half;
     for (int k = 0; k < slabs; ++k) {
       const bool is_top = (k == slabs - 1);
       const bool flat = is_top && Chance(rng, spec.flat_slab_fraction);
@@ -215,6 +229,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
           R * Eigen::Vector2d(Between(rng, -1, 1) * (inner.x() - half.x()),
                               Between(rng, -1, 1) * (inner.y() - half.y()));
       const std::string slab = name + "_slab" + std::to_string(k);
+      top_centre = f.centre + offset, top_half = half;
       if (spec.storey_height > 0.0) {
         AddStoreyStumps(layout, storey_rng, spec, slab, f.centre + offset, f.yaw, half, structure);
       }
@@ -234,6 +249,8 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
       DropSlab(layout, slab, f.centre + offset, f.yaw, half, spec.slab_thickness, tilt,
                Between(rng, 0, 2 * M_PI), structure);
     }
+    DropDebrisOn(layout, slab_debris_rng, spec, PieceCount(spec.slab_debris_density, top_half),
+                 top_centre, f.yaw, top_half, 30.0, name + "_slabdebris", structure);
   }
   return out;
 }

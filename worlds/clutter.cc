@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "worlds/generators.h"
@@ -112,7 +113,12 @@ void AddPole(Layout& layout, RandomStream& rng, const WorldSpec& spec, int index
   Reserve(layout, xy, 0.6);
   const double height = Between(rng, 4.0, 9.0), radius = Between(rng, 0.08, 0.15);
   const double lean = Chance(rng, 0.5) ? 0.0 : Between(rng, 5, 35) * kDeg;
-  const double heading = Between(rng, 0, 2 * M_PI);
+  double heading = Between(rng, 0, 2 * M_PI);
+  // the operator launches from a clear pad: a pole leaning over it leans the other way (its foot
+  // is outside the pad, so then all of it is)
+  const Eigen::Vector2d over(std::cos(heading), std::sin(heading));
+  const double reach = std::clamp(-xy.dot(over), 0.0, height * std::sin(lean));
+  if ((xy + reach * over).norm() < spec.launch_pad_radius + 1.0) heading += M_PI;
   const Eigen::Vector3d axis(std::sin(lean) * std::cos(heading), std::sin(lean) * std::sin(heading),
                              std::cos(lean));
   const double buried = 0.6, total = height + buried;

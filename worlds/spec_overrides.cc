@@ -41,6 +41,7 @@ const std::vector<Key>& Keys() {
       {"wall_height_max", &WorldSpec::wall_height_max},
       {"wall_thickness", &WorldSpec::wall_thickness},
       {"storey_height", &WorldSpec::storey_height},
+      {"slab_debris_density", &WorldSpec::slab_debris_density},
       {"building_standing_fraction", &WorldSpec::building_standing_fraction},
       {"roof_height_min", &WorldSpec::roof_height_min},
       {"roof_height_max", &WorldSpec::roof_height_max},

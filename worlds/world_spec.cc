@@ -159,6 +159,10 @@ std::string WorldSpec::Validate() const {
   if (!IsNonNegative(storey_height) || storey_height > 5.0) {
     return FieldError("storey_height", storey_height, "must be in [0, 5] m");
   }
+  if (!IsNonNegative(slab_debris_density) || slab_debris_density > 500.0) {
+    return FieldError("slab_debris_density", slab_debris_density,
+                      "must be in [0, 500] per 100 m^2");
+  }
   if (std::string e = Fraction("building_standing_fraction", building_standing_fraction);
       !e.empty()) {
     return e;

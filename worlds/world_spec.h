@@ -36,6 +36,9 @@ struct WorldSpec {
   // m, crushed storeys: column stumps keep each pancaked slab about this far above what lies
   // below it (0: the slabs lie on each other and on the ground)
   double storey_height = 0.0;
+  // pieces per 100 m^2 of a collapsed building's top slab, fallen onto it after it came to rest
+  // (the rubble round the walls is debris_*)
+  double slab_debris_density = 0.0;
   // share of the buildings still standing: a body up to a flat roof with parapets round its edge
   // and debris on it (the rest collapsed as above)
   double building_standing_fraction = 0.0;

@@ -177,6 +177,8 @@ void DeclareWorld(Schema& s) {
   Add(s, "world.storey_height", F(scenario.world.spec.storey_height), "m", "0..5",
       "crushed storeys: column stumps keep each pancaked slab this far above what is below it "
       "(0: the slabs lie on each other)");
+  Add(s, "world.slab_debris_density", F(scenario.world.spec.slab_debris_density), "1/(100 m^2)",
+      "0..500", "debris pieces (up to 1 m) per 100 m^2 of a collapsed building's top slab");
   Add(s, "world.building_standing_fraction", F(scenario.world.spec.building_standing_fraction), "",
       "0..1", "share of buildings still standing: a flat roof with parapets and debris on it");
   Add(s, "world.roof_height_min", F(scenario.world.spec.roof_height_min), "m", "1..50",

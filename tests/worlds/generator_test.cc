@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -167,6 +168,32 @@ TEST(Layout, DroppedPiecesRestOnWhatIsBelow) {
   layout.Drop(ball);
   const Eigen::Vector3d edge(-0.5, 0, 1.25);
   EXPECT_NEAR((ball[0].geom.pos - edge).norm(), 0.2, 0.01);
+}
+
+// the operator launches from a clear pad: no pole leans over it. many poles round the pad, half
+// of them leaning up to 35 deg, on twenty worlds: without the rule some lean within the pad
+TEST(Generate, NoPoleLeansOverTheLaunchPad) {
+  WorldSpec spec = Preset("collapsed_block");
+  spec.size_x = spec.size_y = 16;  // poles crowd round the pad
+  spec.building_count = spec.car_count = spec.tree_count = spec.broken_wall_count = 0;
+  spec.debris_density = spec.debris_pile_density = 0;
+  spec.pole_count = 30;
+  int leaning = 0;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    spec.seed = seed;
+    for (const Geom& g : BuildScene(spec).geoms) {
+      if (g.name.rfind("pole", 0) != 0) continue;
+      const Eigen::Vector3d half_axis = g.quat * Eigen::Vector3d(0, 0, g.size.y());
+      const Eigen::Vector2d a = (g.pos - half_axis).head<2>(), b = (g.pos + half_axis).head<2>();
+      const double t = (b - a).squaredNorm() > 0
+                           ? std::clamp(-a.dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0)
+                           : 0.0;
+      EXPECT_GE((a + t * (b - a)).norm() - g.size.x(), spec.launch_pad_radius)
+          << "seed " << seed << " " << g.name;
+      leaning += (b - a).norm() > 1.0;
+    }
+  }
+  EXPECT_GT(leaning, 100);  // the poles do lean
 }
 
 }  // namespace

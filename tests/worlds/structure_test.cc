@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <regex>
@@ -183,6 +184,48 @@ TEST(GeneratedStructures, CrushedStoreysRaiseTheSlabs) {
   }
   EXPECT_EQ(buildings, spec.building_count);
   EXPECT_EQ(flat.size(), storeys.size());
+}
+
+// debris on the top slabs comes from its own stream: the rest of the world keeps its places, and
+// every piece rests on its building's top slab (on stumps a storey above the street), inside
+// the building's footprint
+TEST(GeneratedStructures, SlabDebrisRestsOnTheTopSlabAndMovesNothingElse) {
+  WorldSpec spec = Preset("collapsed_block");
+  spec.seed = 3;
+  spec.storey_height = 1.0;
+  const Scene bare = BuildScene(spec);
+  spec.slab_debris_density = 40.0;
+  std::vector<Structure> structures;
+  const Scene strewn = BuildScene(spec, &structures);
+  const std::regex slab_debris(R"((bldg\d+)_slabdebris\d+)");
+  std::map<std::string, int> pieces;  // per building
+  std::vector<const Geom*> rest;
+  for (const Geom& g : strewn.geoms) {
+    std::smatch m;
+    if (!std::regex_match(g.name, m, slab_debris)) {
+      rest.push_back(&g);
+      continue;
+    }
+    ++pieces[m[1]];
+    const auto building = std::find_if(structures.begin(), structures.end(),
+                                       [&](const Structure& s) { return s.name == m[1]; });
+    ASSERT_NE(building, structures.end()) << g.name;
+    EXPECT_TRUE(ConvexPolygonContains(building->footprint, g.pos.head<2>())) << g.name;
+    EXPECT_GT(g.pos.z(), building->ground_height + 0.75 * spec.storey_height) << g.name;
+  }
+  ASSERT_EQ(rest.size(), bare.geoms.size());
+  for (size_t i = 0; i < rest.size(); ++i) {
+    EXPECT_EQ(rest[i]->name, bare.geoms[i].name);
+    // the later debris may fall onto the slab debris: the same place, never lower
+    EXPECT_EQ(rest[i]->pos.head<2>(), bare.geoms[i].pos.head<2>()) << rest[i]->name;
+    EXPECT_GE(rest[i]->pos.z(), bare.geoms[i].pos.z()) << rest[i]->name;
+  }
+  // 40 per 100 m^2 of slabs at least 4.16 m wide: 6 m buildings, less walls, at 0.8 of the inside
+  EXPECT_EQ(pieces.size(), static_cast<size_t>(std::count_if(
+                               structures.begin(), structures.end(), [](const Structure& s) {
+                                 return s.kind == StructureKind::kBuilding;
+                               })));
+  for (const auto& [name, n] : pieces) EXPECT_GE(n, 7) << name;
 }
 
 }  // namespace
