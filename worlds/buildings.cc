@@ -91,8 +91,6 @@ void AddStoreyStumps(Layout& layout, RandomStream& rng, const WorldSpec& spec,
   }
 }
 
-// a building still standing: its body up to a flat roof, parapets along the roof's edges (one
-// side may have fallen), debris on the roof
 // pieces per 100 m^2 of a rectangle of these half-sides
 int PieceCount(double density, const Eigen::Vector2d& half) {
   return static_cast<int>(std::lround(density * 4.0 * half.x() * half.y() / 100.0));
@@ -125,6 +123,8 @@ void DropDebrisOn(Layout& layout, RandomStream& rng, const WorldSpec& spec, int 
   }
 }
 
+// a building still standing: its body up to a flat roof, parapets along the roof's edges (one
+// side may have fallen), debris on the roof
 void AddStandingBuilding(Layout& layout, RandomStream& rng, const WorldSpec& spec,
                          const Footprint& f, const std::string& name, int structure) {
   const Eigen::Rotation2Dd R(f.yaw);
