@@ -688,6 +688,12 @@ void DeclareMission(Schema& s) {
       ">= 0",
       "the same for a plan that failed on a blocked descent column: the obstacle is beside that "
       "spot, and a neighbour farther from it may be clear");
+  Add(s, m + "site_look_height", F(scenario.onboard.mission.site_look_height), "m", ">= 0",
+      "a site whose plan failed on unseen space alone is looked at from this high above it (or "
+      "the present altitude, if higher), then chosen again; once per failed_site_radius (0: "
+      "never)");
+  Add(s, m + "site_look_dwell", F(scenario.onboard.mission.site_look_dwell), "s", ">= 0",
+      "held there for the map to take in the new views");
   Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg", "(0, 90]",
       "a site steeper than this (its cluster's mean normal) is never chosen: the vehicle would "
       "rest tilted that much, whatever the detector's theta_th lets through");

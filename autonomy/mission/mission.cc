@@ -1,5 +1,6 @@
 #include "autonomy/mission/mission.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -467,6 +468,7 @@ MissionCommand Mission::StepSelect(const MissionInput& in) {
     pending_.reset();
     return TakeSitePlan(in, std::move(pending));
   }
+  if (in.t < look_until_) return Command(MissionCommand::Kind::kKeep);  // looking at a site
   if (attempts_ >= options_.max_site_attempts) {
     return StartReturnToLaunch(
         in, "gave up on sites after " + std::to_string(attempts_) + " failed plans");
@@ -503,6 +505,14 @@ MissionCommand Mission::TakeSitePlan(const MissionInput& in, PendingPlan pending
   planning::LandingPlan& plan = pending.plan;
   const std::string site = "site " + std::to_string(best.site.id);
   if (plan.status != planning::LandingPlanStatus::kSuccess) {
+    const bool looked = std::any_of(looked_W_.begin(), looked_W_.end(), [&](const auto& p_W) {
+      return (p_W - best.site.p_W).norm() <= options_.failed_site_radius;
+    });
+    if (plan.unseen && options_.site_look_height > 0.0 && !looked) {
+      return StartLook(in, best,
+                       "plan to " + site + best.why +
+                           " failed: " + planning::ToString(plan.status) + " " + plan.message);
+    }
     // a blocked descent is the obstacle beside this spot: a neighbour a little farther from it
     // may be clear. other failures (no path, unknown space round the goal) hold for the
     // neighbourhood
@@ -532,6 +542,29 @@ MissionCommand Mission::TakeSitePlan(const MissionInput& in, PendingPlan pending
                         plan.summary.trajectory_length),
              best.site.id);
   plan_ = std::move(plan);
+  return command;
+}
+
+MissionCommand Mission::StartLook(const MissionInput& in, const RankedSite& best,
+                                  const std::string& why) {
+  const Eigen::Vector3d p = in.estimate.p_W;
+  const Eigen::Vector3d& site = best.site.p_W;
+  const double z = std::max(p.z(), site.z() + options_.site_look_height);
+  const Eigen::Vector3d over(site.x(), site.y(), z);
+  look_ = LegPath(
+      p, in.t,
+      {{Eigen::Vector3d(p.x(), p.y(), z), options_.climb_speed}, {over, options_.transit_speed}},
+      options_.max_acceleration, Yaw(in.estimate.q_W_B));
+  look_until_ = look_.end_time() + options_.site_look_dwell;
+  looked_W_.push_back(site);
+  tried_.erase(best.site.id);  // chosen again once seen
+  Note(in.t,
+       why + ": the map has not seen round it; look at it from " + Point(over) +
+           Format(" (%.1f s, then %.1f s held), then choose again", look_.end_time() - in.t,
+                  options_.site_look_dwell),
+       best.site.id);
+  MissionCommand command = Command(MissionCommand::Kind::kTrack);
+  command.reference = Sampler(look_);
   return command;
 }
 

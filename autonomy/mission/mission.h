@@ -125,6 +125,8 @@ class Mission {
   // plan arrives, so the plan starts there at rest
   msgs::StateEstimate PlanStart(const MissionInput& in) const;
   MissionCommand TakeSitePlan(const MissionInput& in, PendingPlan pending);
+  // flies up and over a site whose plan failed on unseen space, to look at it (site_look_height)
+  MissionCommand StartLook(const MissionInput& in, const RankedSite& site, const std::string& why);
   MissionCommand TakeLaunchPlan(const MissionInput& in, PendingPlan pending);
   // takes in the landing signals; true when a trigger is in force and a site can be tried
   bool CheckSignals(const MissionInput& in);
@@ -177,7 +179,10 @@ class Mission {
     Eigen::Vector3d p_W;  // m
     double radius = 0.0;  // m, the sites this close are not tried
   };
-  std::vector<FailedSite> failed_;  // the sites whose plans failed
+  std::vector<FailedSite> failed_;         // the sites whose plans failed
+  std::vector<Eigen::Vector3d> looked_W_;  // m, the sites looked at from above
+  LegPath look_;                           // the flight up and over the one being looked at
+  double look_until_ = -std::numeric_limits<double>::infinity();  // s, its end plus the dwell
   int attempts_ = 0;
   std::optional<int> chosen_site_id_;
   std::optional<Eigen::Vector3d> target_W_;

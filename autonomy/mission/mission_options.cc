@@ -62,6 +62,12 @@ std::string MissionOptions::Validate() const {
   if (!IsNonNegative(blocked_descent_radius)) {
     return FieldError("blocked_descent_radius", blocked_descent_radius, "must be >= 0");
   }
+  if (!IsNonNegative(site_look_height)) {
+    return FieldError("site_look_height", site_look_height, "must be >= 0 m");
+  }
+  if (!IsNonNegative(site_look_dwell)) {
+    return FieldError("site_look_dwell", site_look_dwell, "must be >= 0 s");
+  }
   if (std::string e = Nested("energy", energy.Validate()); !e.empty()) return e;
   if (!IsNonNegative(structure_survey_margin)) {
     return FieldError("structure_survey_margin", structure_survey_margin, "must be >= 0 m");

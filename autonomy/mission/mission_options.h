@@ -51,7 +51,14 @@ struct MissionOptions {
   // m, the same when the plan failed on a blocked descent column: the obstacle is beside that
   // spot, and a site this much farther from it clears it by as much. 0: only the failed site
   double blocked_descent_radius = 0.3;
-  EnergyModelOptions energy;  // the low-battery ranking
+  // m: a site whose plan failed on unseen space alone (LandingPlan::unseen: the camera looks down,
+  // so the air level with and above it stays unknown, and a hover point over a high top lies
+  // there) is looked at from this high above it, or from the present altitude if that is
+  // higher: straight up, then across. its rays then cross the hover points and the descent
+  // column, and the site is chosen again. once per failed_site_radius; 0: never look
+  double site_look_height = 8.0;
+  double site_look_dwell = 2.0;  // s held there for the map to take in the new views, >= 0
+  EnergyModelOptions energy;     // the low-battery ranking
   // deg: the steepest site the vehicle lands on (its slope: the cluster's mean normal). the
   // detector's theta_th (the paper's 15 deg) bounds what a footprint may be, not what the landing
   // gear stands on: a vehicle on a 12 deg slab rests tilted 12 deg, past the 10 deg at which it

@@ -11,7 +11,8 @@ enum class MissionState {
   kAligning,        // on the ground, waiting for the estimator's at-rest alignment
   kTakeoff,         // climbing straight up to the takeoff altitude
   kSurvey,          // flying the lawn-mower path with detection and mapping running
-  kSelectSite,      // a landing signal came: choosing a site and planning to it (holding)
+  kSelectSite,      // a landing signal came: choosing a site and planning to it (holding, or
+                    // flying up to look at a site whose plan failed on unseen space)
   kApproach,        // flying the planned trajectory to the hover point above the site
   kLanding,         // the vertical descent, final descent and touchdown
   kLanded,          // touched down, motors cut

@@ -105,12 +105,16 @@ DescentCheck CollisionChecker::CheckDescent() const {
       grid.IndexOf(Eigen::Vector3d(site_W_.x() - r, site_W_.y() - r, bottom));
   const Eigen::Vector3i hi = grid.IndexOf(Eigen::Vector3d(site_W_.x() + r, site_W_.y() + r, top));
   const double res = grid.resolution();
+  // an occupied cell is named before an unknown one: only a column with nothing occupied in it
+  // is blocked by what the map has not seen alone
+  std::string unknown;
   for (int iz = lo.z(); iz <= hi.z(); ++iz) {
     for (int iy = lo.y(); iy <= hi.y(); ++iy) {
       for (int ix = lo.x(); ix <= hi.x(); ++ix) {
         const Eigen::Vector3i index(ix, iy, iz);
         const OccupancyGrid::Cell cell = grid.At(index);
         if (cell == OccupancyGrid::Cell::kFree) continue;
+        if (cell == OccupancyGrid::Cell::kUnknown && !unknown.empty()) continue;
         const Eigen::Vector3d box_min = grid.CellMin(index);
         if (box_min.z() + res <= bottom + 1e-9) continue;  // the ground under the site
         // horizontal distance from the column's axis to the cell's footprint
@@ -125,10 +129,19 @@ DescentCheck CollisionChecker::CheckDescent() const {
             << box_min.x() + 0.5 * res << ", " << box_min.y() + 0.5 * res << ", "
             << box_min.z() + 0.5 * res << ") m within " << r
             << " m of the descent column above the site";
+        if (cell == OccupancyGrid::Cell::kUnknown) {
+          unknown = out.str();
+          continue;
+        }
         check.message = out.str();
         return check;
       }
     }
+  }
+  if (!unknown.empty()) {
+    check.unseen = true;
+    check.message = unknown;
+    return check;
   }
   check.clear = true;
   return check;

@@ -41,6 +41,9 @@ struct CollisionOptions {
 // the outcome of checking the vertical descent from the hover point to the site
 struct DescentCheck {
   bool clear = false;
+  // blocked by space the map has not seen alone (no occupied cell, no surface in the column): a
+  // look from above may clear it
+  bool unseen = false;
   std::string message;  // what blocks the column, and where
 };
 

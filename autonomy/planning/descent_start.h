@@ -15,6 +15,10 @@ struct DescentStarts {
   // why there are none: the hover point is within the clearance radius everywhere in the range
   // (goal_invalid), or the column below the lowest valid one is blocked (descent_blocked)
   bool descent_blocked = false;
+  // no occupied cell refused a hover point or blocked the column: unknown space alone did (the
+  // camera looks down, so what lies level with or above it stays unseen). a look from above may
+  // reveal it
+  bool unseen = false;
   std::string message;
 };
 

@@ -325,6 +325,7 @@ LandingPlan PlanLanding(const octomap::OcTree& map, const msgs::StateEstimate& s
                       " m of an obstacle (or of unknown space where that blocks)",
                   begin);
     }
+    plan.unseen = starts.unseen;
     return Fail(std::move(plan),
                 starts.descent_blocked ? LandingPlanStatus::kDescentBlocked
                                        : LandingPlanStatus::kGoalInvalid,

@@ -85,6 +85,9 @@ struct LandingPlanSummary {
 struct LandingPlan {
   LandingPlanStatus status = LandingPlanStatus::kInvalidOptions;
   std::string message;
+  // a kGoalInvalid or kDescentBlocked that space the map has not seen caused alone (nothing
+  // occupied near the hover points or in the column): seen from above, the site may be reachable
+  bool unseen = false;
   PolynomialTrajectory trajectory;           // sim time, start -> hover point -> touchdown
   std::vector<Eigen::Vector3d> path_W;       // RRT* path, start to hover point
   std::vector<Eigen::Vector3d> waypoints_W;  // approach waypoints, start to hover point

@@ -40,6 +40,9 @@ TEST(MissionOptions, EachBadFieldIsNamed) {
   EXPECT_EQ(error([](auto& o) { o.max_site_attempts = 0; }).rfind("max_site_attempts = 0", 0), 0u);
   EXPECT_EQ(error([](auto& o) { o.failed_site_radius = -1.0; }).rfind("failed_site_radius = -1", 0),
             0u);
+  EXPECT_EQ(error([](auto& o) { o.site_look_height = -1.0; }).rfind("site_look_height = -1", 0),
+            0u);
+  EXPECT_EQ(error([](auto& o) { o.site_look_dwell = kNaN; }).rfind("site_look_dwell = nan", 0), 0u);
   EXPECT_EQ(
       error([](auto& o) { o.energy.climb_efficiency = 2; }).rfind("energy.climb_efficiency = 2", 0),
       0u);

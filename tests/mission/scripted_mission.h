@@ -5,6 +5,7 @@
 // and the planner is scripted (a straight line to the hover point and down, or a failure).
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <set>
 #include <vector>
 
@@ -72,8 +73,12 @@ class ScriptedMission {
   std::vector<perception::LandingSite> sites;
   bool healthy = true;
   bool aligned = true;
-  std::set<int> failing_sites;                   // plans to these site ids fail
-  bool launch_plan_fails = false;                // so does the plan back to launch
+  std::set<int> failing_sites;     // plans to these site ids fail
+  bool launch_plan_fails = false;  // so does the plan back to launch
+  // plans to these site ids fail on unseen space (LandingPlan::unseen), unless asked for from
+  // over the site at least unseen_clear_height above it: what a look from there reveals
+  std::set<int> unseen_sites;
+  double unseen_clear_height = std::numeric_limits<double>::infinity();  // m
   std::vector<Eigen::Vector3d> plans_requested;  // every site the mission asked a plan for
 
   // one mission cycle at the present time, then the kinematic vehicle moves to the next
@@ -147,6 +152,14 @@ class ScriptedMission {
       if ((s.p_W - site_W).norm() < 1e-9 && failing_sites.count(s.id)) {
         plan.status = planning::LandingPlanStatus::kNoPath;
         plan.message = "scripted failure";
+        return plan;
+      }
+      const bool over = (state.p_W.head<2>() - site_W.head<2>()).norm() < 1e-6 &&
+                        state.p_W.z() - site_W.z() >= unseen_clear_height - 1e-6;
+      if ((s.p_W - site_W).norm() < 1e-9 && unseen_sites.count(s.id) && !over) {
+        plan.status = planning::LandingPlanStatus::kGoalInvalid;
+        plan.unseen = true;
+        plan.message = "scripted failure: unseen space round the hover point";
         return plan;
       }
     }

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "autonomy/mission/mission.h"
 #include "tests/mission/scripted_mission.h"
@@ -17,12 +19,14 @@ using testing::SmallSurvey;
 
 constexpr double kLongEnough = 600.0;  // s
 
-bool LogHas(const Mission& mission, const std::string& text) {
-  for (const DecisionLogEntry& e : mission.decisions()) {
-    if (e.reason.find(text) != std::string::npos) return true;
-  }
-  return false;
+int Count(const Mission& mission, const std::string& text) {
+  int n = 0;
+  for (const DecisionLogEntry& e : mission.decisions())
+    n += e.reason.find(text) != std::string::npos;
+  return n;
 }
+
+bool LogHas(const Mission& mission, const std::string& text) { return Count(mission, text) > 0; }
 
 const DecisionLogEntry* ChoiceOf(const Mission& mission) {
   for (const DecisionLogEntry& e : mission.decisions()) {
@@ -40,12 +44,20 @@ OperatorCommand Structure(double t, const Eigen::Vector3d& point, double radius)
   return command;
 }
 
+// once the survey is under way the operator designates the building of BuildingScene (within
+// 4 m of (20, 10)); true when the mission then lands
+bool DesignateTheBuildingAndLand(ScriptedMission& run) {
+  if (!run.RunUntilState(30.0, MissionState::kSurvey)) return false;
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  return run.RunUntilState(kLongEnough, MissionState::kLanded);
+}
+
 // a building 3 m high within 4 m of (20, 10): its top, a lower ledge with a better score, the
 // street inside the circle and beside it, and a taller car roof just outside the circle
 std::vector<perception::LandingSite> BuildingScene() {
-  return {Site(1, {20.5, 10.5, 3.0}, 0.75),  Site(2, {19.0, 9.5, 3.1}, 0.80),
-          Site(3, {21.0, 8.0, 1.2}, 0.95),   Site(4, {23.5, 12.0, 0.0}, 0.99),
-          Site(5, {14.0, 10.0, 0.0}, 0.90),  Site(6, {25.0, 10.0, 3.5}, 0.97)};
+  return {Site(1, {20.5, 10.5, 3.0}, 0.75), Site(2, {19.0, 9.5, 3.1}, 0.80),
+          Site(3, {21.0, 8.0, 1.2}, 0.95),  Site(4, {23.5, 12.0, 0.0}, 0.99),
+          Site(5, {14.0, 10.0, 0.0}, 0.90), Site(6, {25.0, 10.0, 3.5}, 0.97)};
 }
 
 TEST(StructureMission, SurveysTheDesignatedCircleThenLandsOnTheTopByHeightThenScore) {
@@ -81,19 +93,68 @@ TEST(StructureMission, TheNextSiteAfterAFailedPlanIsTheNextOnTheTop) {
   ScriptedMission run(options);
   run.sites = BuildingScene();
   run.failing_sites = {2};
-  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
-  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
-  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  ASSERT_TRUE(DesignateTheBuildingAndLand(run));
   ASSERT_TRUE(run.mission().chosen_site_id().has_value());
   EXPECT_EQ(*run.mission().chosen_site_id(), 1);  // the other top site, then the ledge
+}
+
+int PlansTo(const ScriptedMission& run, const Eigen::Vector3d& site_W) {
+  int n = 0;
+  for (const Eigen::Vector3d& p : run.plans_requested) n += (p - site_W).norm() < 1e-9;
+  return n;
+}
+
+// the top's best site (2, at 3.1 m) plans only from over it, site_look_height above it: what a
+// downward camera that flew level with its hover points could not see
+TEST(StructureMission, ASiteUnseenRoundItsHoverPointIsLookedAtFromAboveThenLandedOn) {
+  const MissionOptions options = SmallSurvey();
+  ScriptedMission run(options);
+  run.sites = BuildingScene();
+  run.unseen_sites = {2};
+  run.unseen_clear_height = options.site_look_height;
+  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
+  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
+  // up from the survey (5 m) to 3.1 + 8 m, then across: over the site
+  const Eigen::Vector3d look(19.0, 9.5, 3.1 + options.site_look_height);
+  double nearest = std::numeric_limits<double>::infinity();
+  while (run.mission().state() != MissionState::kLanded && run.t() < kLongEnough) {
+    run.Step();
+    nearest = std::min(nearest, (run.p_W() - look).norm());
+  }
+  ASSERT_EQ(run.mission().state(), MissionState::kLanded);
+  EXPECT_LT(nearest, 1e-6) << "the vehicle flew to the look point";
+  EXPECT_EQ(Count(run.mission(), "look at it from (19.00, 9.50, 11.10)"), 1);
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  EXPECT_EQ(*run.mission().chosen_site_id(), 2);
+  EXPECT_EQ(PlansTo(run, BuildingScene()[1].p_W), 2);  // before the look and after
+}
+
+TEST(StructureMission, ASiteStillUnseenAfterTheLookIsGivenUpNotLookedAtAgain) {
+  ScriptedMission run(SmallSurvey());
+  run.sites = BuildingScene();
+  run.unseen_sites = {2};  // from everywhere
+  ASSERT_TRUE(DesignateTheBuildingAndLand(run));
+  EXPECT_EQ(Count(run.mission(), "look at it from"), 1);
+  EXPECT_EQ(PlansTo(run, BuildingScene()[1].p_W), 2);
+  ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+  EXPECT_NE(*run.mission().chosen_site_id(), 2);
+}
+
+TEST(StructureMission, ALookHeightOfZeroNeverLooks) {
+  MissionOptions options = SmallSurvey();
+  options.site_look_height = 0.0;
+  ScriptedMission run(options);
+  run.sites = BuildingScene();
+  run.unseen_sites = {2};
+  ASSERT_TRUE(DesignateTheBuildingAndLand(run));
+  EXPECT_EQ(Count(run.mission(), "look at it from"), 0);
+  EXPECT_EQ(PlansTo(run, BuildingScene()[1].p_W), 1);
 }
 
 TEST(StructureMission, NothingInsideTheCircleLandsAsNearItAsThereIs) {
   ScriptedMission run(SmallSurvey());
   run.sites = {Site(5, {14.0, 10.0, 0.0}, 0.90), Site(7, {30.0, 10.0, 0.0}, 0.99)};
-  ASSERT_TRUE(run.RunUntilState(30.0, MissionState::kSurvey));
-  run.mission().OnOperator(Structure(run.t(), {20.0, 10.0, 0.0}, 4.0));
-  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  ASSERT_TRUE(DesignateTheBuildingAndLand(run));
   ASSERT_TRUE(run.mission().chosen_site_id().has_value());
   EXPECT_EQ(*run.mission().chosen_site_id(), 5);  // 6 m from the centre, 7 is 10 m
 }

@@ -3,6 +3,7 @@ lander_add_test(planning_test LABEL planning
     collision_checker_test.cc
     descent_surface_test.cc
     landing_planner_test.cc
+    look_from_above_test.cc
     minimum_snap_test.cc
     options_test.cc
     path_pruning_test.cc
@@ -10,7 +11,7 @@ lander_add_test(planning_test LABEL planning
     rrt_star_test.cc
     time_allocation_test.cc
     walled_roof_test.cc
-  DEPS lander::planning lander::test_support octomap octomath)
+  DEPS lander::planning lander::mapping lander::test_support octomap octomath)
 
 target_sources(lander_bench PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/planning_bench.cc

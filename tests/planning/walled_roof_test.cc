@@ -74,6 +74,7 @@ TEST(WalledRoof, AFixedHoverPointLosesTheSiteTheAdaptiveOneLandsOnIt) {
   fixed.max_hover_height = fixed.hover_height;  // the old planner: 2 m above, always
   const LandingPlan lost = PlanLanding(tree, start, kBesideTheWall, fixed);
   EXPECT_EQ(lost.status, LandingPlanStatus::kGoalInvalid) << lost.message;
+  EXPECT_FALSE(lost.unseen) << "the wall, seen, refused it: no look can mend that";
 
   const LandingPlannerOptions options;
   const LandingPlan plan = PlanLanding(tree, start, kBesideTheWall, options);
@@ -102,8 +103,10 @@ TEST(WalledRoof, AFixedHoverPointLosesTheSiteTheAdaptiveOneLandsOnIt) {
 TEST(WalledRoof, ASiteInsideTheDescentClearanceOfTheWallIsBlockedAtEveryHeight) {
   const octomap::OcTree tree = BuildScene(WalledRoof(), kMin, kMax);
   const Eigen::Vector3d site(-3.0, 0.0, 5.0);  // 0.5 m from the wall's cells: < 0.65 m
-  const LandingPlan plan = PlanLanding(tree, Above({2.0, 1.0, 12.0}), site, LandingPlannerOptions{});
+  const LandingPlan plan =
+      PlanLanding(tree, Above({2.0, 1.0, 12.0}), site, LandingPlannerOptions{});
   EXPECT_EQ(plan.status, LandingPlanStatus::kDescentBlocked) << plan.message;
+  EXPECT_FALSE(plan.unseen);
   EXPECT_NE(plan.message.find("occupied"), std::string::npos) << plan.message;
 }
 
