@@ -508,7 +508,9 @@ MissionCommand Mission::TakeSitePlan(const MissionInput& in, PendingPlan pending
     const bool looked = std::any_of(looked_W_.begin(), looked_W_.end(), [&](const auto& p_W) {
       return (p_W - best.site.p_W).norm() <= options_.failed_site_radius;
     });
-    if (plan.unseen && options_.site_look_height > 0.0 && !looked) {
+    // not on a dead-reckoned estimate: that landing goes to what is reachable now
+    if (plan.unseen && options_.site_look_height > 0.0 && !looked &&
+        trigger_ != LandingTrigger::kUnhealthy) {
       return StartLook(in, best,
                        "plan to " + site + best.why +
                            " failed: " + planning::ToString(plan.status) + " " + plan.message);

@@ -55,7 +55,8 @@ struct MissionOptions {
   // so the air level with and above it stays unknown, and a hover point over a high top lies
   // there) is looked at from this high above it, or from the present altitude if that is
   // higher: straight up, then across. its rays then cross the hover points and the descent
-  // column, and the site is chosen again. once per failed_site_radius; 0: never look
+  // column, and the site is chosen again. once per failed_site_radius, and never on an
+  // unhealthy estimate; 0: never look
   double site_look_height = 8.0;
   double site_look_dwell = 2.0;  // s held there for the map to take in the new views, >= 0
   EnergyModelOptions energy;     // the low-battery ranking

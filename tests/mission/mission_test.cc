@@ -417,6 +417,23 @@ TEST(Mission, UnhealthyEstimateHoversThenLandsAtTheBestSiteWithinReach) {
   ExpectWellFormedLog(run.mission());
 }
 
+// a dead-reckoned estimate lands at what is reachable now: a site unseen round its hover point is
+// given up, not looked at from above (the look flies on the drifting estimate)
+TEST(Mission, UnhealthyEstimateNeverFliesUpToLookAtASite) {
+  MissionOptions options = SmallSurvey();
+  options.unhealthy_max_distance = 6.0;
+  ScriptedMission run(options);
+  run.sites = {Site(1, {3.0, 1.0, 0.0}, 0.75), Site(2, {5.0, 2.0, 0.0}, 0.85)};
+  run.unseen_sites = {2};
+  run.unseen_clear_height = options.site_look_height;  // a look would mend it
+  run.RunFor(18.0);
+  run.healthy = false;
+  ASSERT_TRUE(run.RunUntilState(kLongEnough, MissionState::kLanded));
+  EXPECT_EQ(run.mission().trigger(), LandingTrigger::kUnhealthy);
+  EXPECT_FALSE(LogHas(run.mission(), "look at it from"));
+  EXPECT_EQ(run.mission().chosen_site_id().value_or(-1), 1);
+}
+
 TEST(Mission, UnhealthyEstimateWithNoSiteInReachReturnsToLaunch) {
   MissionOptions options = SmallSurvey();
   options.unhealthy_max_distance = 2.0;
