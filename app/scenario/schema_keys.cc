@@ -697,6 +697,12 @@ void DeclareMission(Schema& s) {
   Add(s, m + "max_site_slope_deg", F(scenario.onboard.mission.max_site_slope_deg), "deg", "(0, 90]",
       "a site steeper than this (its cluster's mean normal) is never chosen: the vehicle would "
       "rest tilted that much, whatever the detector's theta_th lets through");
+  Add(s, m + "edge.clearance", F(scenario.onboard.mission.edge_clearance), "m", ">= 0",
+      "a site is never chosen when edge.min_area of the mapped surface within this of it lies "
+      "more than edge.drop below it: a roof's edge, a slab across it (0: no edge check)");
+  Add(s, m + "edge.drop", F(scenario.onboard.mission.edge_drop), "m", "> 0", "");
+  Add(s, m + "edge.min_area", F(scenario.onboard.mission.edge_min_area), "m^2", "> 0",
+      "so a stray point makes no edge");
   Add(s, m + "structure.survey_margin", F(scenario.onboard.mission.structure_survey_margin), "m",
       ">= 0", "a designated structure's survey: its lanes this far inside the designated circle");
   Add(s, m + "structure.height_band", F(scenario.onboard.mission.structure_height_band), "m", "> 0",

@@ -1,5 +1,6 @@
 #include "autonomy/mapping/surface_map.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -78,6 +79,29 @@ int SurfaceMap::Insert(const cv::Mat& depth, const msgs::CameraIntrinsics& K,
 double SurfaceMap::TopOf(const Eigen::Vector2i& index) const {
   const Cell* cell = FindCell(index);
   return cell && cell->points > 0 ? cell->mean_z : std::numeric_limits<double>::quiet_NaN();
+}
+
+double SurfaceMap::AreaBelow(const Eigen::Vector2d& centre_W, double radius, double z) const {
+  const Eigen::Vector2i lo = CellOf(centre_W.x() - radius, centre_W.y() - radius);
+  const Eigen::Vector2i hi = CellOf(centre_W.x() + radius, centre_W.y() + radius);
+  int cells = 0;
+  // block by block: one lookup per block, not per cell
+  for (int by = FloorDiv(lo.y(), kBlock); by <= FloorDiv(hi.y(), kBlock); ++by) {
+    for (int bx = FloorDiv(lo.x(), kBlock); bx <= FloorDiv(hi.x(), kBlock); ++bx) {
+      const auto it = blocks_.find(BlockKey(bx, by));
+      if (it == blocks_.end()) continue;
+      for (int row = std::max(lo.y(), by * kBlock);
+           row <= std::min(hi.y(), by * kBlock + kBlock - 1); ++row) {
+        for (int col = std::max(lo.x(), bx * kBlock);
+             col <= std::min(hi.x(), bx * kBlock + kBlock - 1); ++col) {
+          const Cell& cell = it->second.cells[(row - by * kBlock) * kBlock + (col - bx * kBlock)];
+          if (cell.points == 0 || !(cell.mean_z < z)) continue;
+          if ((CellCentre({col, row}) - centre_W).squaredNorm() <= radius * radius) ++cells;
+        }
+      }
+    }
+  }
+  return cells * options_.cell_size * options_.cell_size;
 }
 
 std::size_t SurfaceMap::memory_bytes() const { return blocks_.size() * sizeof(Block); }

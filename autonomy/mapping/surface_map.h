@@ -50,6 +50,9 @@ class SurfaceMap {
   // the cell holding (x, y): its index and its centre
   Eigen::Vector2i CellOf(double x, double y) const;
   Eigen::Vector2d CellCentre(const Eigen::Vector2i& cell) const;
+  // m^2, the seen cells whose centres lie within radius (m, horizontal) of centre_W and whose
+  // top lies below z (m, W): how much of the ground round a point drops away under it
+  double AreaBelow(const Eigen::Vector2d& centre_W, double radius, double z) const;
 
   std::size_t cells_seen() const { return cells_seen_; }
   std::size_t memory_bytes() const;  // the allocated blocks

@@ -325,6 +325,7 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
     }
     // steeper than the vehicle rests on, though the detector's theta_th let it through
     if (site.slope_deg > options_.max_site_slope_deg) excluded.insert(site.id);
+    if (AtAnEdge(site.p_W)) excluded.insert(site.id);
   }
   switch (trigger_) {
     case LandingTrigger::kPlanned: {
@@ -375,6 +376,12 @@ std::vector<RankedSite> Mission::Rank(const MissionInput& in) const {
       break;
   }
   return {};
+}
+
+bool Mission::AtAnEdge(const Eigen::Vector3d& site_W) const {
+  if (!(options_.edge_clearance > 0.0) || !services_.area_below) return false;
+  return services_.area_below(site_W, options_.edge_clearance, site_W.z() - options_.edge_drop) >=
+         options_.edge_min_area;
 }
 
 double Mission::StructureGround(const MissionInput& in) const {

@@ -62,6 +62,10 @@ struct MissionServices {
   // map knows none. may be empty (the lowest site near the structure is taken instead)
   std::function<double(const Eigen::Vector3d& centre_W, double r_in, double r_out)> ground_height =
       nullptr;
+  // m^2, of the mapped surface within radius (m, horizontal) of site_W, how much lies below z
+  // (m, W): an edge beside the site drops away there. may be empty (no edge check)
+  std::function<double(const Eigen::Vector3d& site_W, double radius, double z)> area_below =
+      nullptr;
 };
 
 // the mission state machine: take off, survey, then on a landing signal choose a site, plan,
@@ -134,6 +138,8 @@ class Mission {
   std::vector<RankedSite> Rank(const MissionInput& in) const;
   // the lawn mower over the designated structure's circle, replacing what is left of the survey
   MissionCommand StartStructureSurvey(const MissionInput& in);
+  // a drop beside the site (edge_clearance): it is never chosen
+  bool AtAnEdge(const Eigen::Vector3d& site_W) const;
   // m, W z of the street round the designated structure (the map's, else the lowest site near)
   double StructureGround(const MissionInput& in) const;
   bool Flying() const;

@@ -78,6 +78,13 @@ std::string MissionOptions::Validate() const {
   if (!(max_site_slope_deg > 0.0 && max_site_slope_deg <= 90.0)) {
     return FieldError("max_site_slope_deg", max_site_slope_deg, "must be in (0, 90] deg");
   }
+  if (!IsNonNegative(edge_clearance)) {
+    return FieldError("edge_clearance", edge_clearance, "must be >= 0 m");
+  }
+  if (!IsPositive(edge_drop)) return FieldError("edge_drop", edge_drop, "must be > 0 m");
+  if (!IsPositive(edge_min_area)) {
+    return FieldError("edge_min_area", edge_min_area, "must be > 0 m^2");
+  }
   if (!IsPositive(structure_ground_ring)) {
     return FieldError("structure_ground_ring", structure_ground_ring, "must be > 0 m");
   }

@@ -66,6 +66,14 @@ struct MissionOptions {
   // counts as tipped (success.max_tilt_deg). 8: 2 deg under that for the slope estimate's error and
   // the feet settling on an uneven top
   double max_site_slope_deg = 8.0;  // (0, 90]
+  // m: a site with a drop beside it is never chosen: at least edge_min_area of the mapped surface
+  // within edge_clearance of it lies more than edge_drop below it (a roof's edge, or a slab of
+  // debris lying across it). a vehicle resting there has its rotors over the drop, and the slab
+  // may overhang it. 0: no edge check (the default until its effect on the hard suite is
+  // measured)
+  double edge_clearance = 0.0;  // m, >= 0
+  double edge_drop = 1.5;       // m, > 0
+  double edge_min_area = 0.04;  // m^2, > 0: four 0.1 m cells, so a stray point makes no edge
 
   // a designated structure (OperatorCommand::kLandOnStructure): the vehicle flies a lawn mower
   // over the designated circle at the survey altitude, its lanes this far inside the circle's

@@ -65,6 +65,9 @@ Onboard::Onboard(const OnboardOptions& options)
                    // the map saw there (cars and debris on it stand above that)
                    [this](const Eigen::Vector3d& centre_W, double r_in, double r_out) {
                      return map_.SurfaceHeight(centre_W, r_in, r_out, 0.25);
+                   },
+                   [this](const Eigen::Vector3d& site_W, double radius, double z) {
+                     return surface_.AreaBelow(site_W.head<2>(), radius, z);
                    }}),
       vo_process_(options.latency.vo),
       detector_process_(options.latency.detector),

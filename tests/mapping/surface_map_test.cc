@@ -75,6 +75,23 @@ TEST(SurfaceMap, ACellHoldsTheHeightOfTheSurfaceUnderIt) {
   EXPECT_GT(map.memory_bytes(), 0u);
 }
 
+// what drops away round a point: nothing round the middle of the top; beside its +y edge the
+// ground seen beyond the top's shadow (y > 0.9 * 8 / 6.2 = 1.16 m). a cell counts once a point
+// fell in it, so the cells from y = 1.1 m on: the circular segment of the 1 m circle about
+// (3, 0.75) cut 0.35 m from its centre, acos(0.35) - 0.35 sqrt(1 - 0.35^2) = 0.885 m^2, to the
+// cells whose centres lie inside it
+TEST(SurfaceMap, AreaBelowIsTheSeenGroundThatDropsAwayRoundAPoint) {
+  SurfaceMap map{EveryPixel()};
+  See(map, {3.0, 0.0, 8.0});
+  EXPECT_EQ(map.AreaBelow({3.0, 0.0}, 0.5, 0.8), 0.0);
+  const double segment = std::acos(0.35) - 0.35 * std::sqrt(1.0 - 0.35 * 0.35);
+  EXPECT_NEAR(map.AreaBelow({3.0, 0.75}, 1.0, 0.8), segment, 0.05);
+  // below the ground: nothing; above the top: every seen cell of the circle (the shadow is not)
+  EXPECT_EQ(map.AreaBelow({3.0, 0.75}, 1.0, -0.5), 0.0);
+  EXPECT_LT(map.AreaBelow({3.0, 0.75}, 1.0, 2.0), M_PI - 0.1);
+  EXPECT_GT(map.AreaBelow({3.0, 0.75}, 1.0, 2.0), M_PI - 0.6);
+}
+
 TEST(SurfaceMap, AnotherViewFillsTheShadowAndKeepsTheTop) {
   SurfaceMap map{EveryPixel()};
   See(map, {3.0, 0.0, 8.0});

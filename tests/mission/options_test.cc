@@ -43,6 +43,9 @@ TEST(MissionOptions, EachBadFieldIsNamed) {
   EXPECT_EQ(error([](auto& o) { o.site_look_height = -1.0; }).rfind("site_look_height = -1", 0),
             0u);
   EXPECT_EQ(error([](auto& o) { o.site_look_dwell = kNaN; }).rfind("site_look_dwell = nan", 0), 0u);
+  EXPECT_EQ(error([](auto& o) { o.edge_clearance = -1.0; }).rfind("edge_clearance = -1", 0), 0u);
+  EXPECT_EQ(error([](auto& o) { o.edge_drop = 0.0; }).rfind("edge_drop = 0", 0), 0u);
+  EXPECT_EQ(error([](auto& o) { o.edge_min_area = kNaN; }).rfind("edge_min_area = nan", 0), 0u);
   EXPECT_EQ(
       error([](auto& o) { o.energy.climb_efficiency = 2; }).rfind("energy.climb_efficiency = 2", 0),
       0u);

@@ -63,7 +63,10 @@ class ScriptedMission {
         mission_(options, MissionServices{
                               [this](const msgs::StateEstimate& state,
                                      const Eigen::Vector3d& site_W) { return Plan(state, site_W); },
-                              plan_latency}) {}
+                              plan_latency, nullptr,
+                              [this](const Eigen::Vector3d& site_W, double, double) {
+                                return AreaBelow(site_W);
+                              }}) {}
 
   Mission& mission() { return mission_; }
   double t() const { return t_; }
@@ -80,6 +83,8 @@ class ScriptedMission {
   std::set<int> unseen_sites;
   double unseen_clear_height = std::numeric_limits<double>::infinity();  // m
   std::vector<Eigen::Vector3d> plans_requested;  // every site the mission asked a plan for
+  // beside these site ids the mapped surface drops away (1 m^2 of it below any height asked)
+  std::set<int> edge_sites;
 
   // one mission cycle at the present time, then the kinematic vehicle moves to the next
   void Step() {
@@ -178,6 +183,13 @@ class ScriptedMission {
     plan.descent_start_time = state.t + approach;
     plan.summary.trajectory_duration = approach + descent;
     return plan;
+  }
+
+  double AreaBelow(const Eigen::Vector3d& site_W) const {
+    for (const perception::LandingSite& s : sites) {
+      if ((s.p_W - site_W).norm() < 1e-9 && edge_sites.count(s.id)) return 1.0;
+    }
+    return 0.0;
   }
 
   Eigen::Vector3d launch_W_;

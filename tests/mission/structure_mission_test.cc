@@ -151,6 +151,22 @@ TEST(StructureMission, ALookHeightOfZeroNeverLooks) {
   EXPECT_EQ(PlansTo(run, BuildingScene()[1].p_W), 1);
 }
 
+// the top's best site (2) lies by the roof's edge, or on a slab across it: with the edge check on
+// it is passed over for the other top site; off (the default), it is chosen
+TEST(StructureMission, ASiteWithADropBesideItIsNeverChosenWithTheEdgeCheckOn) {
+  for (const double clearance : {0.0, 1.0}) {
+    MissionOptions options = SmallSurvey();
+    options.edge_clearance = clearance;
+    ScriptedMission run(options);
+    run.sites = BuildingScene();
+    run.edge_sites = {2};
+    ASSERT_TRUE(DesignateTheBuildingAndLand(run));
+    ASSERT_TRUE(run.mission().chosen_site_id().has_value());
+    EXPECT_EQ(*run.mission().chosen_site_id(), clearance > 0.0 ? 1 : 2) << clearance;
+    EXPECT_EQ(PlansTo(run, BuildingScene()[1].p_W), clearance > 0.0 ? 0 : 1) << clearance;
+  }
+}
+
 TEST(StructureMission, NothingInsideTheCircleLandsAsNearItAsThereIs) {
   ScriptedMission run(SmallSurvey());
   run.sites = {Site(5, {14.0, 10.0, 0.0}, 0.90), Site(7, {30.0, 10.0, 0.0}, 0.99)};
