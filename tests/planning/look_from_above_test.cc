@@ -1,8 +1,8 @@
-// a high top seen only by a downward camera flying level with it: a building whose top (8.6 m)
-// lies 2.4 m under the survey (11 m), lanes 3 m apart either side of the site. the camera's rays
-// start at its centre and fan out downwards, so the air round the hover points 2 m and more above
-// the site (10.6 m, their clearance reaching the survey's own height) is never crossed: every
-// hover point is refused, and for unseen space alone. one frame from 8 m above the site (what the
+// a high top seen by a downward camera flying just above it: a building whose top (8.6 m) lies
+// 2.4 m under the survey (11 m), two lanes 1 m either side of the site. the camera's rays start at
+// its centre and fan out downwards, so the air level with it and above is never crossed, and the
+// clearance of every hover point from 2 m above the site (10.6 m) reaches into it: every hover
+// point is refused, and for unseen space alone. one frame from 8 m above the site (what the
 // mission's look flies to) crosses all of it, and the same site plans
 #include <gtest/gtest.h>
 
