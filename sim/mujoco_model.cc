@@ -1,5 +1,7 @@
 #include "sim/mujoco_model.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -26,6 +28,18 @@ struct VfsDeleter {
     delete vfs;
   }
 };
+
+// mujoco 2.2.2 gives a heightfield geom no bounding sphere (rbound 0, as for a plane), so every
+// tile of a ground is tested against every moving geom in every step: bound each by its box
+// about the geom's origin (half sizes in x and y, z from -base to +elevation)
+void BoundHeightfields(mjModel* m) {
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_type[g] != mjGEOM_HFIELD) continue;
+    const mjtNum* size = m->hfield_size + 4 * m->geom_dataid[g];
+    const mjtNum z = std::max(size[2], size[3]);
+    m->geom_rbound[g] = std::sqrt(size[0] * size[0] + size[1] * size[1] + z * z);
+  }
+}
 
 }  // namespace
 
@@ -58,6 +72,7 @@ ModelPtr LoadMjcf(const std::string& xml, const std::map<std::string, std::strin
   char error[1024] = "";
   ModelPtr model(mj_loadXML(file.c_str(), vfs.get(), error, sizeof(error)));
   if (!model) throw std::runtime_error(name + ": " + error);
+  BoundHeightfields(model.get());
   return model;
 }
 

@@ -24,7 +24,8 @@ void InstallMujocoHandlers();
 
 // compiles an MJCF document held in memory, with the files it names (bare name -> bytes), through
 // a virtual file system, so nothing is written to disk; throws std::runtime_error carrying
-// mujoco's message and the document's name
+// mujoco's message and the document's name. heightfield geoms get the bounding radius mujoco
+// leaves 0, so collision and culling can skip those far away
 ModelPtr LoadMjcf(const std::string& xml, const std::map<std::string, std::string>& files,
                   const std::string& name);
 

@@ -24,22 +24,72 @@ double Ground::Height(double x, double y) const {
   return h(r, c) + fy * (h(r + 1, c) - h(r, c)) + fx * (h(r + 1, c + 1) - h(r + 1, c));
 }
 
+Eigen::AlignedBox2d Ground::Area() const {
+  return Eigen::AlignedBox2d(Eigen::Vector2d(x0_, y0_),
+                             Eigen::Vector2d(x0_ + cell_ * (cols_ - 1), y0_ + cell_ * (rows_ - 1)));
+}
+
+namespace {
+
+// the boundary columns (or rows) of the tiles along one axis of n samples whose sample `origin`
+// (possibly between two) is at the world origin: a tile of k cells is centred on the origin and
+// the others follow it outwards, the outermost cut short by the grid's edge
+std::vector<int> TileCuts(int n, double origin, int k) {
+  const int first = static_cast<int>(std::lround(origin - 0.5 * k));
+  std::vector<int> cuts{0};
+  for (int c = (first % k + k) % k; c < n - 1; c += k) {
+    if (c > 0) cuts.push_back(c);
+  }
+  cuts.push_back(n - 1);
+  return cuts;
+}
+
+}  // namespace
+
 void Ground::AddTo(Scene& scene, const std::string& name, const std::string& material,
                    bool visible) const {
+  // tiles of a whole number of texture periods, at least kTileSide and few enough: mujoco maps a
+  // texture in each geom's own frame, so tiles whose centres lie a whole number of periods apart
+  // carry one seamless texture (all but the outermost, cut short by the grid's edge)
+  const double area = cell_ * cell_ * (rows_ - 1) * (cols_ - 1);
+  const double least = std::max(kTileSide, std::sqrt(area / kMaxTiles));
+  const double side = scene.texture_period * std::ceil(least / scene.texture_period);
+  const int k = std::max(1, static_cast<int>(std::lround(side / cell_)));
+  const std::vector<int> cut_c = TileCuts(cols_, -x0_ / cell_, k);
+  const std::vector<int> cut_r = TileCuts(rows_, -y0_ / cell_, k);
+  const bool tiled = cut_c.size() > 2 || cut_r.size() > 2;
+  for (size_t i = 0; i + 1 < cut_r.size(); ++i) {
+    for (size_t j = 0; j + 1 < cut_c.size(); ++j) {
+      AddTile(scene, tiled ? name + "_" + std::to_string(i) + "_" + std::to_string(j) : name,
+              material, visible, cut_r[i], cut_r[i + 1], cut_c[j], cut_c[j + 1]);
+    }
+  }
+}
+
+void Ground::AddTile(Scene& scene, const std::string& name, const std::string& material,
+                     bool visible, int r0, int r1, int c0, int c1) const {
   HfieldAsset h;
   h.name = name;
-  h.nrow = rows_;
-  h.ncol = cols_;
-  h.half_x = 0.5 * cell_ * (cols_ - 1);
-  h.half_y = 0.5 * cell_ * (rows_ - 1);
-  const auto [lo_it, hi_it] = std::minmax_element(heights_.begin(), heights_.end());
-  const double lo = *lo_it;
+  h.nrow = r1 - r0 + 1;
+  h.ncol = c1 - c0 + 1;
+  h.half_x = 0.5 * cell_ * (c1 - c0);
+  h.half_y = 0.5 * cell_ * (r1 - r0);
+  float lo = heights_[r0 * cols_ + c0], hi = lo;
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      lo = std::min(lo, heights_[r * cols_ + c]);
+      hi = std::max(hi, heights_[r * cols_ + c]);
+    }
+  }
   // mujoco normalises the data to [0, 1] and rejects a flat field: keep the true range, and
   // for a flat one raise a single corner sample by a micrometre
-  double range = *hi_it - lo;
-  h.data.resize(heights_.size());
-  for (size_t i = 0; i < heights_.size(); ++i) {
-    h.data[i] = range > 0 ? static_cast<float>((heights_[i] - lo) / range) : 0.0f;
+  double range = static_cast<double>(hi) - lo;
+  h.data.reserve(static_cast<size_t>(h.nrow) * h.ncol);
+  for (int r = r0; r <= r1; ++r) {
+    for (int c = c0; c <= c1; ++c) {
+      h.data.push_back(range > 0 ? static_cast<float>((heights_[r * cols_ + c] - lo) / range)
+                                 : 0.0f);
+    }
   }
   if (range <= 0) {
     range = 1e-6;
@@ -53,7 +103,7 @@ void Ground::AddTo(Scene& scene, const std::string& name, const std::string& mat
   g.name = name;
   g.type = GeomType::kHfield;
   g.asset = name;
-  g.pos = Eigen::Vector3d(x0_ + h.half_x, y0_ + h.half_y, lo);
+  g.pos = Eigen::Vector3d(x0_ + cell_ * c0 + h.half_x, y0_ + cell_ * r0 + h.half_y, lo);
   g.material = material;
   g.visible = visible;
   scene.geoms.push_back(g);
@@ -96,11 +146,14 @@ Ground MakeGround(const WorldSpec& spec) {
   // the cores of the large heaps (their pieces come later, AddHeaps)
   for (const HeapPlan& heap : PlanHeaps(spec)) {
     const int c0 = std::max(0, static_cast<int>((heap.centre.x() - heap.radius - x0) / cell));
-    const int c1 = std::min(cols - 1, static_cast<int>((heap.centre.x() + heap.radius - x0) / cell) + 1);
+    const int c1 =
+        std::min(cols - 1, static_cast<int>((heap.centre.x() + heap.radius - x0) / cell) + 1);
     const int r0 = std::max(0, static_cast<int>((heap.centre.y() - heap.radius - y0) / cell));
-    const int r1 = std::min(rows - 1, static_cast<int>((heap.centre.y() + heap.radius - y0) / cell) + 1);
+    const int r1 =
+        std::min(rows - 1, static_cast<int>((heap.centre.y() + heap.radius - y0) / cell) + 1);
     for (int r = r0; r <= r1; ++r) {
-      for (int c = c0; c <= c1; ++c) z[r * cols + c] += heap.CoreHeight(x0 + c * cell, y0 + r * cell);
+      for (int c = c0; c <= c1; ++c)
+        z[r * cols + c] += heap.CoreHeight(x0 + c * cell, y0 + r * cell);
     }
   }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "worlds/scene.h"
@@ -16,9 +17,17 @@ class Ground {
   Ground(std::vector<float> heights, int rows, int cols, double x0, double y0, double cell);
 
   double Height(double x, double y) const;  // m; clamped to the grid's edge outside it
-  // the hfield asset and its geom, added to the scene
+  Eigen::AlignedBox2d Area() const;         // m, from the first sample to the last
+  // the heightfield, added to the scene as square tiles at least kTileSide across, each its own
+  // hfield asset and geom named name_ROW_COL (just `name` when one tile holds it all). tiles share
+  // their border samples, so mujoco's surface is the same across a seam as within a tile; a tile
+  // out of a camera's view is not drawn, and one far from a body costs it only a bounding-sphere
+  // test
   void AddTo(Scene& scene, const std::string& name, const std::string& material,
              bool visible) const;
+  static constexpr double kTileSide = 8.0;  // m, least side of a tile
+  // most tiles: each is a file in mujoco's virtual file system, which holds 2000
+  static constexpr double kMaxTiles = 1200;
 
   int rows() const { return rows_; }
   int cols() const { return cols_; }
@@ -28,6 +37,10 @@ class Ground {
   const std::vector<float>& heights() const { return heights_; }
 
  private:
+  // the tile of samples rows r0..r1 and columns c0..c1
+  void AddTile(Scene& scene, const std::string& name, const std::string& material, bool visible,
+               int r0, int r1, int c0, int c1) const;
+
   std::vector<float> heights_;
   int rows_, cols_;
   double x0_, y0_, cell_;

@@ -12,12 +12,13 @@
 #include "worlds/map_frame.h"
 #include "worlds/safety_map.h"
 #include "worlds/structure.h"
+#include "worlds/world_spec.h"
 
 namespace lander::worlds {
 
 struct GroundTruthOptions {
-  double cell = 0.05;    // m, side of a map cell
-  SafetyOptions safety;  // when a cell is safe to land on
+  double cell = kTruthCell;  // m, side of a map cell (0.05)
+  SafetyOptions safety;      // when a cell is safe to land on
 
   std::string Validate() const;  // "" or the first offending field, e.g. "safety.max_slope_deg ..."
 };

@@ -33,9 +33,14 @@ void HfieldHeights(const mjModel* m, const mjData* d, int g, const MapFrame& fra
   const mjtNum* p = d->geom_xpos + 3 * g;
   const mjtNum* R = d->geom_xmat + 9 * g;
   const double dx = 2 * size[0] / (ncol - 1), dy = 2 * size[1] / (nrow - 1);
-  for (int r = 0; r < frame.rows; ++r) {
+  // only the cells under the field (a ground of many tiles would otherwise cost tiles x cells)
+  const double hx = std::abs(R[0]) * size[0] + std::abs(R[1]) * size[1];
+  const double hy = std::abs(R[3]) * size[0] + std::abs(R[4]) * size[1];
+  int r0, r1, c0, c1;
+  if (!CellRange(frame, p[0] - hx, p[0] + hx, p[1] - hy, p[1] + hy, &r0, &r1, &c0, &c1)) return;
+  for (int r = r0; r <= r1; ++r) {
     float* row = height.ptr<float>(r);
-    for (int c = 0; c < frame.cols; ++c) {
+    for (int c = c0; c <= c1; ++c) {
       const Eigen::Vector2d xy = frame.CellCentre(r, c);
       // into the geom frame (a turn about z at most)
       const double ex = xy.x() - p[0], ey = xy.y() - p[1];

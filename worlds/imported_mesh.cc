@@ -132,8 +132,8 @@ std::string MeshPlacement::Validate() const {
   return "";
 }
 
-void AddTerrainMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,
-                    const MeshPlacement& placement) {
+Eigen::AlignedBox2d AddTerrainMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,
+                                   const MeshPlacement& placement) {
   if (const std::string e = placement.Validate(); !e.empty())
     throw std::invalid_argument("mesh placement: " + e);
   const TriangleMesh placed = Placed(mesh, placement);
@@ -145,6 +145,7 @@ void AddTerrainMesh(Scene& scene, const TriangleMesh& mesh, const std::string& n
                                 " heightfield samples; raise terrain_cell");
   }
   top.AddTo(scene, name + "_collision", "", false);
+  return top.Area();
 }
 
 void AddObjectMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,
@@ -177,11 +178,7 @@ World WorldAroundMesh(const TriangleMesh& mesh, bool as_terrain, const MeshPlace
   World world;
   world.spec = spec;
   if (as_terrain) {
-    AddTerrainMesh(scene, mesh, "terrain", placement);
-    const HfieldAsset& h = scene.hfields.back();
-    const Eigen::Vector2d centre = scene.geoms.back().pos.head<2>();
-    world.area = Eigen::AlignedBox2d(centre - Eigen::Vector2d(h.half_x, h.half_y),
-                                     centre + Eigen::Vector2d(h.half_x, h.half_y));
+    world.area = AddTerrainMesh(scene, mesh, "terrain", placement);
   } else {
     const Ground ground = MakeGround(spec);
     ground.AddTo(scene, "ground", materials::kGround, true);

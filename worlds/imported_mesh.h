@@ -21,9 +21,10 @@ struct MeshPlacement {
 };
 
 // the mesh as terrain: rendered as the mesh itself, colliding as a heightfield rasterised from
-// its top surface (the highest triangle over each sample; holes take the lowest height)
-void AddTerrainMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,
-                    const MeshPlacement& placement);
+// its top surface (the highest triangle over each sample; holes take the lowest height).
+// returns the heightfield's area
+Eigen::AlignedBox2d AddTerrainMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,
+                                   const MeshPlacement& placement);
 
 // the mesh as an object: rendered as the mesh, colliding as convex pieces (ConvexPieces)
 void AddObjectMesh(Scene& scene, const TriangleMesh& mesh, const std::string& name,

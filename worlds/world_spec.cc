@@ -1,5 +1,7 @@
 #include "worlds/world_spec.h"
 
+#include <cmath>
+#include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
@@ -92,7 +94,27 @@ std::string ValidatePiles(const WorldSpec& w) {
   return "";
 }
 
+// the footprint, fitted to the peak resident memory of `lander run
+// scenarios/collapsed_block_sim.yaml --set success.time_limit=3` on square worlds: 381 MB (30 m
+// at 0.2 m), 506 MB (60 m at 0.1 m), 593 MB (100 m at 0.25 m), 763 MB (100 m at 0.1 m) and
+// 1.92 GB (200 m at 0.1 m), each within 2 %. a sample costs most in the renderer (two
+// flat-shaded triangles, six vertices with their normals), a ground-truth cell in its maps and
+// their temporaries; the rest is the vehicle, the autonomy and the textures
+constexpr double kBaseBytes = 360e6;
+constexpr double kBytesPerSample = 200.0;
+constexpr double kBytesPerTruthCell = 50.0;
+
 }  // namespace
+
+WorldFootprint EstimateFootprint(const WorldSpec& spec) {
+  WorldFootprint f;
+  f.ground_samples = (std::ceil(spec.size_x / spec.ground_cell) + 1) *
+                     (std::ceil(spec.size_y / spec.ground_cell) + 1);
+  f.truth_cells = std::ceil(spec.size_x / kTruthCell) * std::ceil(spec.size_y / kTruthCell);
+  f.peak_bytes =
+      kBaseBytes + kBytesPerSample * f.ground_samples + kBytesPerTruthCell * f.truth_cells;
+  return f;
+}
 
 std::string WorldSpec::Validate() const {
   // absurd areas would exhaust memory in the heightfield and the ground-truth maps
@@ -103,10 +125,19 @@ std::string WorldSpec::Validate() const {
   if (!IsNonNegative(launch_pad_radius) || 2.0 * launch_pad_radius > std::min(size_x, size_y)) {
     return FieldError("launch_pad_radius", launch_pad_radius, "must be >= 0 and fit the area");
   }
-  if (!IsPositive(ground_cell) || ground_cell > 0.25 * std::min(size_x, size_y) ||
-      (size_x / ground_cell + 1) * (size_y / ground_cell + 1) > 2.0e7) {
-    return FieldError("ground_cell", ground_cell,
-                      "must be > 0, at most a quarter of the area and give <= 2e7 samples");
+  if (!IsPositive(ground_cell) || ground_cell > 0.25 * std::min(size_x, size_y)) {
+    return FieldError("ground_cell", ground_cell, "must be > 0 and at most a quarter of the area");
+  }
+  if (const WorldFootprint f = EstimateFootprint(*this); f.peak_bytes > kMaxWorldBytes) {
+    std::ostringstream out;
+    out << "size_x = " << size_x << ": with size_y = " << size_y
+        << " and ground_cell = " << ground_cell << " the world needs about " << std::fixed
+        << std::setprecision(1) << f.peak_bytes / 1e9 << " GB at its peak ("
+        << static_cast<long long>(f.ground_samples) << " ground samples, "
+        << static_cast<long long>(f.truth_cells) << " ground-truth cells), more than the "
+        << std::defaultfloat << kMaxWorldBytes / 1e9
+        << " GB a world may take: shrink size_x or size_y, or raise ground_cell";
+    return out.str();
   }
   if (!IsNonNegative(ground_roughness) || ground_roughness > 1.0) {
     return FieldError("ground_roughness", ground_roughness, "must be in [0, 1]");

@@ -93,6 +93,21 @@ struct WorldSpec {
   std::string Validate() const;
 };
 
+// what holding a world costs a run at its peak: the heightfield in the generator, the model and
+// the renderer, and the ground truth's maps at the grader's cell. a fit to `lander run`'s peak
+// resident memory on collapsed_block worlds (world_spec.cc); the spec's own Validate() refuses a
+// world whose estimate exceeds kMaxWorldBytes
+struct WorldFootprint {
+  double ground_samples = 0;  // heightfield samples
+  double truth_cells = 0;     // ground-truth map cells at kTruthCell
+  double peak_bytes = 0;      // estimated peak resident memory of a run
+};
+WorldFootprint EstimateFootprint(const WorldSpec& spec);
+// m, the grader's ground-truth cell (GroundTruthOptions::cell)
+inline constexpr double kTruthCell = 0.05;
+// bytes one episode may hold for its world: two episodes side by side fit a CI runner of 8 GB
+inline constexpr double kMaxWorldBytes = 3.0e9;
+
 // named starting points. throws std::invalid_argument naming the unknown preset (did you mean)
 WorldSpec Preset(const std::string& name);
 std::vector<std::string> PresetNames();  // collapsed_block, rubble_field, flat_control, debris_pile

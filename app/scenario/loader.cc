@@ -81,7 +81,9 @@ class Loader {
     located_[leaf.path] = &value;
     draft_.given.insert(leaf.path);
     const std::string error = leaf.set(value, draft_);
-    if (!error.empty()) Error(value.location, "wrong type: " + leaf.path + ": " + error);
+    if (error.empty()) return;
+    Error(value.location, "wrong type: " + leaf.path + ": " + error);
+    rejected_.insert(leaf.path);
   }
 
   // phase 0, in the schema's order: presets fill whole structs before any single field
@@ -242,6 +244,8 @@ class Loader {
     Scenario& s = draft_.scenario;
     const StructureTarget& target = draft_.target;
     const std::string t = "mission.trigger.target.";
+    // a kind that did not parse has had its message: what would depend on it is unknowable
+    if (rejected_.count(t + "kind")) return;
     const bool index = draft_.given.count(t + "index") > 0;
     const bool nearest = draft_.given.count(t + "nearest") > 0;
     if (target.kind == TargetStructureKind::kNone) {
@@ -420,6 +424,7 @@ class Loader {
 
   std::string file_;
   std::vector<Diagnostic>* diagnostics_;
+  std::set<std::string> rejected_;  // leaf paths whose value did not parse
   Draft draft_;
   Draft base_;
   Location root_location_;

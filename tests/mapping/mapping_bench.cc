@@ -4,12 +4,18 @@
 // (0.5 m/s at 20 Hz, the paper's survey) so that the maps are in their steady state.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <vector>
 
 #include "autonomy/mapping/occupancy_map.h"
 #include "autonomy/mapping/surface_map.h"
 #include "autonomy/mapping/tsdf_map.h"
+#include "sim/camera_options.h"
 #include "tests/render/test_scene.h"
+#include "tests/support/camera_poses.h"
+#include "tests/support/lawn_mower.h"
+#include "tests/support/ray_caster.h"
 #include "tests/support/survey.h"
 
 namespace lander::mapping {
@@ -100,6 +106,78 @@ BENCHMARK(BM_TsdfExtractMesh)
     ->Name("Mapping/TsdfExtractMesh")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// the maps at the end of a whole survey against its start (issue #17): 100 m x 100 m flown in
+// lanes 8 m apart at 10 m, a frame every 1 m, so the footprints (15 x 11.5 m) cover all of it.
+// the ground is ray-cast analytically, not rendered by mujoco (a 100 m world renders slowly and
+// the maps see only depth and poses), and slopes 2 deg so that it crosses the voxel layers
+// instead of lying on a block face. one iteration flies the survey and its time is the sum of the
+// insertions; start is the first kWindow frames, end the last: the median insertion time of each
+// and the map's memory after each
+constexpr std::size_t kWindow = 50;
+
+void Fuse(OccupancyMap& map, const test_support::Image& image, const msgs::CameraIntrinsics& k,
+          const Eigen::Isometry3d& T_W_C) {
+  map.Insert(image.depth, k, T_W_C);
+}
+void Fuse(TsdfMap& map, const test_support::Image& image, const msgs::CameraIntrinsics& k,
+          const Eigen::Isometry3d& T_W_C) {
+  map.Integrate(image.depth, image.left, k, T_W_C);
+}
+
+double MemoryMB(const OccupancyMap& map) { return map.tree().memoryUsage() / 1e6; }
+double MemoryMB(const TsdfMap& map) { return map.memory_bytes() / 1e6; }
+
+double Median(std::vector<double> v) {
+  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+  return v[v.size() / 2];
+}
+
+template <typename Map, typename Options>
+void BM_LongSurvey(benchmark::State& state) {
+  const sim::StereoCameraOptions camera;
+  const msgs::CameraIntrinsics k =
+      msgs::CameraIntrinsics::FromFovy(camera.width, camera.height, camera.fovy_deg);
+  const test_support::Scene ground{{test_support::TiltedPlane(2.0)}, {}, {}};
+  const std::vector<Eigen::Vector3d> positions = test_support::LawnMowerFrames(
+      Eigen::AlignedBox2d(Eigen::Vector2d(-50.0, -50.0), Eigen::Vector2d(50.0, 50.0)), 1.0, 8.0,
+      10.0);
+  for (auto _ : state) {
+    Map map{Options{}};
+    std::vector<double> ms;
+    double start_mb = 0.0;
+    for (const Eigen::Vector3d& p_W : positions) {
+      const Eigen::Isometry3d T_W_C = test_support::LookingDown(p_W);
+      const test_support::Image image = test_support::Render(ground, k, T_W_C);
+      const auto t0 = std::chrono::steady_clock::now();
+      Fuse(map, image, k, T_W_C);
+      ms.push_back(
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (ms.size() == kWindow) start_mb = MemoryMB(map);
+    }
+    const double start_ms = Median({ms.begin(), ms.begin() + kWindow});
+    const double end_ms = Median({ms.end() - kWindow, ms.end()});
+    double total_ms = 0.0;
+    for (double t : ms) total_ms += t;
+    state.SetIterationTime(total_ms / 1e3);
+    state.counters["frames"] = static_cast<double>(ms.size());
+    state.counters["start_ms"] = start_ms;
+    state.counters["end_ms"] = end_ms;
+    state.counters["end_over_start"] = end_ms / start_ms;
+    state.counters["start_MB"] = start_mb;
+    state.counters["end_MB"] = MemoryMB(map);
+  }
+}
+BENCHMARK_TEMPLATE(BM_LongSurvey, OccupancyMap, OccupancyMapOptions)
+    ->Name("Mapping/LongSurvey/Octomap")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(1);
+BENCHMARK_TEMPLATE(BM_LongSurvey, TsdfMap, TsdfMapOptions)
+    ->Name("Mapping/LongSurvey/Tsdf")
+    ->Unit(benchmark::kMillisecond)
+    ->UseManualTime()
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace lander::mapping

@@ -9,33 +9,47 @@
 namespace lander::planning {
 namespace {
 
-// a 30 m landing approach over the ground: a 12 m wide wall across the direct line, three
-// pillars and a rubble block short of the site
+// a landing approach in a fully observed map
 struct Scenario {
-  Eigen::Vector3d start_W{0, 0, 6};
-  Eigen::Vector3d site_W{30, 2, 0};
+  Eigen::Vector3d start_W, site_W;
   octomap::OcTree tree;
-
-  Scenario() : tree(test_support::BuildScene(Obstacles(), {-12, -12, -1}, {42, 14, 18})) {}
-
-  static std::vector<test_support::Box> Obstacles() {
-    std::vector<test_support::Box> boxes = test_support::GroundAndWall(8.0, 6.0, 20.0, 0.0, 0.0);
-    boxes.push_back({{14.5, -3, 0}, {16, -1, 12}});
-    boxes.push_back({{18, 1.5, 0}, {19.5, 4, 12}});
-    boxes.push_back({{22, -4, 0}, {23.5, -1.5, 12}});
-    boxes.push_back({{26, -1, 0}, {28, 1, 3}});
-    return boxes;
-  }
 };
 
+// 30 m over the ground: a 12 m wide wall across the direct line, three pillars and a rubble block
+// short of the site
+Scenario ShortApproach() {
+  std::vector<test_support::Box> boxes = test_support::GroundAndWall(8.0, 6.0, 20.0, 0.0, 0.0);
+  boxes.push_back({{14.5, -3, 0}, {16, -1, 12}});
+  boxes.push_back({{18, 1.5, 0}, {19.5, 4, 12}});
+  boxes.push_back({{22, -4, 0}, {23.5, -1.5, 12}});
+  boxes.push_back({{26, -1, 0}, {28, 1, 3}});
+  return {{0, 0, 6}, {30, 2, 0}, test_support::BuildScene(boxes, {-12, -12, -1}, {42, 14, 18})};
+}
+
+// 101 m across a city block, back to the far corner: four buildings of 8 m to 16 m stand
+// across or beside the direct line, the first one 14 m high right across it
+Scenario CityApproach() {
+  std::vector<test_support::Box> boxes = {{{-10, -10, -1}, {105, 45, 0}}};
+  boxes.push_back({{20, -5, 0}, {30, 14, 14}});
+  boxes.push_back({{42, 8, 0}, {54, 26, 16}});
+  boxes.push_back({{62, 14, 0}, {74, 24, 12}});
+  boxes.push_back({{80, 26, 0}, {88, 32, 8}});
+  return {{0, 0, 10}, {95, 35, 0}, test_support::BuildScene(boxes, {-10, -10, -1}, {105, 45, 24})};
+}
+
 const Scenario& TheScenario() {
-  static const Scenario scenario;
+  static const Scenario scenario = ShortApproach();
+  return scenario;
+}
+
+const Scenario& TheCity() {
+  static const Scenario scenario = CityApproach();
   return scenario;
 }
 
 // RRT* + line-of-sight pruning + minimum snap with NLopt times + feasibility, end to end
-void RunLandingPath(benchmark::State& state, const LandingPlannerOptions& options) {
-  const Scenario& scenario = TheScenario();
+void RunLandingPath(benchmark::State& state, const Scenario& scenario,
+                    const LandingPlannerOptions& options) {
   msgs::StateEstimate start;
   start.p_W = scenario.start_W;
   LandingPlan plan;
@@ -63,15 +77,23 @@ void RunLandingPath(benchmark::State& state, const LandingPlannerOptions& option
   state.counters["approach_s"] = approach_duration;
 }
 
-void BM_LandingPath(benchmark::State& state) { RunLandingPath(state, LandingPlannerOptions{}); }
-BENCHMARK(BM_LandingPath)->Name("Planning/LandingPath")->Unit(benchmark::kMillisecond);
+// the shipped options on the 30 m approach (across_m:30) and across a city block (across_m:100)
+void BM_LandingPath(benchmark::State& state) {
+  RunLandingPath(state, state.range(0) > 30 ? TheCity() : TheScenario(), LandingPlannerOptions{});
+}
+BENCHMARK(BM_LandingPath)
+    ->Name("Planning/LandingPath")
+    ->ArgName("across_m")
+    ->Arg(30)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond);
 
 // path quality against the RRT* iteration budget (no time limit: every run ends the same way)
 void BM_LandingPathIterations(benchmark::State& state) {
   LandingPlannerOptions options;
   options.rrt.max_iterations = int(state.range(0));
   options.rrt.time_limit = 60.0;
-  RunLandingPath(state, options);
+  RunLandingPath(state, TheScenario(), options);
 }
 BENCHMARK(BM_LandingPathIterations)
     ->Name("Planning/LandingPathIterations")

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
 #include <string>
@@ -12,15 +13,39 @@
 #include "sim/vehicle_mjcf.h"
 #include "tests/render/test_scene.h"
 #include "worlds/generator.h"
+#include "worlds/ground.h"
+#include "worlds/materials.h"
+#include "worlds/scene_mjcf.h"
+#include "worlds/textures.h"
 #include "worlds/world_spec.h"
 
 namespace lander::render {
 namespace {
 
-// the scene the renderer would draw for the left camera, before any culling
 int LeftCamera(const TestScene& scene) {
   return mj_name2id(scene.model.get(), mjOBJ_CAMERA, sim::mjcf_names::kStereoLeft);
 }
+
+// the scene the renderer would draw for the left camera, before any culling
+struct LeftView {
+  explicit LeftView(const TestScene& test) : camera(LeftCamera(test)) {
+    mjv_defaultScene(&scene);
+    mjv_makeScene(test.model.get(), &scene, 1000);
+    mjvOption option;
+    mjv_defaultOption(&option);
+    mjvCamera view;
+    mjv_defaultCamera(&view);
+    view.type = mjCAMERA_FIXED;
+    view.fixedcamid = camera;
+    mjv_updateScene(test.model.get(), test.data.get(), &option, nullptr, &view, mjCAT_ALL, &scene);
+  }
+  ~LeftView() { mjv_freeScene(&scene); }
+  LeftView(const LeftView&) = delete;
+  LeftView& operator=(const LeftView&) = delete;
+
+  int camera;
+  mjvScene scene;
+};
 
 // the model geoms of the scene, by name
 std::vector<std::string> GeomNames(const mjModel* m, const mjvScene& scene) {
@@ -53,22 +78,14 @@ TEST(FrustumCull, DropsExactlyTheSpheresWhollyOutsideTheView) {
             // 0.74 m beyond, 0.59 m from the plane: wholly outside, though close
             "<geom name=\"just_outside\" type=\"sphere\" size=\"0.5\" pos=\"0 -4.2 0.5\"/>\n"));
   scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 5.0));
-  mjvScene v;
-  mjv_defaultScene(&v);
-  mjv_makeScene(scene.model.get(), &v, 1000);
-  mjvOption option;
-  mjv_defaultOption(&option);
-  mjvCamera camera;
-  mjv_defaultCamera(&camera);
-  camera.type = mjCAMERA_FIXED;
-  camera.fixedcamid = LeftCamera(scene);
-  mjv_updateScene(scene.model.get(), scene.data.get(), &option, nullptr, &camera, mjCAT_ALL, &v);
+  LeftView view(scene);
+  mjvScene& v = view.scene;
   const std::vector<std::string> before = GeomNames(scene.model.get(), v);
   ASSERT_TRUE(Contains(before, "above") && Contains(before, "far_side"))
       << ::testing::PrintToString(before);
 
   const int dropped =
-      CullOutsideView(scene.model.get(), scene.data.get(), camera.fixedcamid, 640.0 / 480.0, &v);
+      CullOutsideView(scene.model.get(), scene.data.get(), view.camera, 640.0 / 480.0, &v);
   const std::vector<std::string> after = GeomNames(scene.model.get(), v);
   EXPECT_TRUE(Contains(after, "below"));
   EXPECT_TRUE(Contains(after, "straddling"));
@@ -76,7 +93,32 @@ TEST(FrustumCull, DropsExactlyTheSpheresWhollyOutsideTheView) {
   EXPECT_FALSE(Contains(after, "far_side"));  // beyond the view's edge
   EXPECT_FALSE(Contains(after, "just_outside"));
   EXPECT_EQ(dropped, static_cast<int>(before.size() - after.size()));
-  mjv_freeScene(&v);
+}
+
+// a 40 m ground in 8 m tiles (seams at +-4 m and +-12 m) seen from 10 m over the origin: the view
+// reaches 7.7 m along y_W and 5.8 m along x_W at the ground (8.1 m and 6.1 m at the tiles'
+// bases, 0.5 m lower), so exactly the 3 x 3 tiles round the origin can draw a pixel. mujoco
+// gives heightfields no bounding radius: without their box none would be dropped
+TEST(FrustumCull, DropsTheGroundTilesWhollyOutsideTheView) {
+  worlds::Scene world;
+  worlds::AddStandardMaterials(world, 0, 64, 4.0);
+  const worlds::Ground ground(std::vector<float>(81 * 81, 0.0f), 81, 81, -20, -20, 0.5);
+  ground.AddTo(world, "ground", worlds::materials::kGround, true);
+  ASSERT_EQ(world.geoms.size(), 25u);
+  TestScene scene = MakeScene(worlds::ToWorldMjcf(world));
+  scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 10.0));
+  LeftView view(scene);
+  mjvScene& v = view.scene;
+  CullOutsideView(scene.model.get(), scene.data.get(), view.camera, 640.0 / 480.0, &v);
+  std::vector<std::string> tiles;
+  for (const std::string& name : GeomNames(scene.model.get(), v)) {
+    if (name.rfind("ground_", 0) == 0) tiles.push_back(name);
+  }
+  std::sort(tiles.begin(), tiles.end());
+  const std::vector<std::string> central = {"ground_1_1", "ground_1_2", "ground_1_3",
+                                            "ground_2_1", "ground_2_2", "ground_2_3",
+                                            "ground_3_1", "ground_3_2", "ground_3_3"};
+  EXPECT_EQ(tiles, central);
 }
 
 // a rubble world seen from poses that leave most of it out of view, level and banked: colour and

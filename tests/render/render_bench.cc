@@ -30,17 +30,19 @@ void BM_StereoPair(benchmark::State& state) {
 }
 BENCHMARK(BM_StereoPair)->Name("Render/StereoPair")->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// one frame as the shipped gt-depth scenarios render it: collapsed_block at 30 m x 30 m with a
-// 0.2 m ground mesh, seen from 10 m; the left view and its depth in one pass, with the right
-// view too (arg 1) or not (arg 0, what a vo on the depth image needs)
+// one frame as the shipped gt-depth scenarios render it, seen from 10 m over the origin: the
+// collapsed_block world 30 m x 30 m with a 0.2 m ground mesh (world:30), or 200 m x 200 m with a
+// 0.1 m one (world:200, a city block: 44x the ground samples, the same view). the left view and
+// its depth in one pass, with the right view too (right_view:1) or not (0, what a vo on the
+// depth image needs)
 void BM_ScenarioFrame(benchmark::State& state) {
   worlds::WorldSpec spec = worlds::Preset("collapsed_block");
-  spec.size_x = spec.size_y = 30.0;
-  spec.ground_cell = 0.2;
+  spec.size_x = spec.size_y = static_cast<double>(state.range(0));
+  spec.ground_cell = state.range(0) > 30 ? 0.1 : 0.2;
   TestScene scene = MakeScene(worlds::Generate(spec).mjcf);
   scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 10.0));
   StereoRigOptions options;
-  options.right_view = state.range(0) != 0;
+  options.right_view = state.range(1) != 0;
   options.render.shadows = options.render.reflections = options.render.skybox = false;
   StereoRig rig(scene.model.get(), scene.camera, options, 0);
   for (auto _ : state) {
@@ -51,9 +53,8 @@ void BM_ScenarioFrame(benchmark::State& state) {
 }
 BENCHMARK(BM_ScenarioFrame)
     ->Name("Render/ScenarioFrame")
-    ->ArgName("right_view")
-    ->Arg(0)
-    ->Arg(1)
+    ->ArgNames({"world", "right_view"})
+    ->ArgsProduct({{30, 200}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

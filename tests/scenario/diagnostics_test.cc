@@ -57,6 +57,16 @@ TEST(ScenarioDiagnostics, WrongType) {
   ExpectOne("success:\n  max_bounce_height: high\n", "high", "expected a number, got 'high'");
 }
 
+// a world too big to hold is refused before anything is made, at the first key that sets its
+// size, with its estimate and the keys to change
+TEST(ScenarioDiagnostics, AWorldTooBigToHoldIsRefusedWithItsEstimatedSize) {
+  ExpectOne("world:\n  size_x: 1000\n  size_y: 800\n  ground_cell: 0.1\n", "1000",
+            "out of range: world.size_x = 1000: with size_y = 800 and ground_cell = 0.1 the world "
+            "needs about ");
+  ExpectOne("world:\n  size_x: 1000\n  size_y: 800\n  ground_cell: 0.1\n", "1000",
+            "more than the 3 GB a world may take: shrink size_x or size_y, or raise ground_cell");
+}
+
 TEST(ScenarioDiagnostics, OutOfRangeFromTheOptionsValidate) {
   ExpectOne("sensors:\n  gps:\n    sigma_horizontal: -1\n", "-1",
             "out of range: sensors.gps.sigma_horizontal = -1: must be >= 0");

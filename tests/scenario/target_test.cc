@@ -22,8 +22,9 @@ const std::string kWorld =
 
 TEST(StructureTarget, TheNthBuildingFromTheLaunchPointIsResolvedIntoCentreAndRadius) {
   const LoadResult r = LoadScenarioText(
-      kWorld + "mission:\n  trigger:\n    target:\n      kind: building\n      index: 1\n"
-               "success:\n  on_target: true\n",
+      kWorld +
+          "mission:\n  trigger:\n    target:\n      kind: building\n      index: 1\n"
+          "success:\n  on_target: true\n",
       "s.yaml");
   ASSERT_TRUE(r.ok()) << All(r);
   ASSERT_TRUE(r.scenario->planned && r.scenario->planned->target);
@@ -34,9 +35,8 @@ TEST(StructureTarget, TheNthBuildingFromTheLaunchPointIsResolvedIntoCentreAndRad
     if (s.kind == worlds::StructureKind::kBuilding) buildings.push_back(s);
   }
   ASSERT_EQ(buildings.size(), 3u);
-  std::stable_sort(buildings.begin(), buildings.end(), [](const auto& a, const auto& b) {
-    return a.centre.norm() < b.centre.norm();
-  });
+  std::stable_sort(buildings.begin(), buildings.end(),
+                   [](const auto& a, const auto& b) { return a.centre.norm() < b.centre.norm(); });
   EXPECT_EQ(t.structure_id, buildings[1].id);
   EXPECT_EQ(t.centre_W, buildings[1].centre);
   EXPECT_EQ(t.radius, buildings[1].radius);
@@ -70,11 +70,12 @@ TEST(StructureTarget, AnIndexPastTheLastBuildingIsAnErrorAtTheIndex) {
   const auto [line, column] = Find(text, "3\n", "index");
   EXPECT_EQ(r.diagnostics[0].line, line);
   EXPECT_EQ(r.diagnostics[0].column, column);
-  EXPECT_THAT(r.diagnostics[0].message,
-              HasSubstr("index = 3: past the last building (the world has 3 buildings: index 0..2)"));
+  EXPECT_THAT(
+      r.diagnostics[0].message,
+      HasSubstr("index = 3: past the last building (the world has 3 buildings: index 0..2)"));
   // and with the seed's own world: randomize.world_seed may change it, so it is checked per seed
-  const LoadResult seeded = LoadScenarioText(text + "randomize:\n  world_seed: true\n", "s.yaml",
-                                             {}, 7);
+  const LoadResult seeded =
+      LoadScenarioText(text + "randomize:\n  world_seed: true\n", "s.yaml", {}, 7);
   ASSERT_EQ(seeded.diagnostics.size(), 1u) << All(seeded);
   EXPECT_THAT(seeded.diagnostics[0].message, HasSubstr("past the last building"));
 }
@@ -87,13 +88,21 @@ TEST(StructureTarget, AnUnknownKindIsAnErrorWithADidYouMean) {
   EXPECT_EQ(r.diagnostics[0].column, 13);
   EXPECT_THAT(r.diagnostics[0].message, HasSubstr("mission.trigger.target.kind"));
   EXPECT_THAT(r.diagnostics[0].message, HasSubstr("did you mean pile?"));
+  // with the keys that depend on the kind: still only the one message, at the kind
+  const LoadResult full = LoadScenarioText(
+      "mission:\n  trigger:\n    kind: planned\n    target:\n      kind: biulding\n"
+      "      index: 0\nsuccess:\n  on_target: true\n",
+      "s.yaml");
+  ASSERT_EQ(full.diagnostics.size(), 1u) << All(full);
+  EXPECT_THAT(full.diagnostics[0].message, HasSubstr("did you mean building?"));
 }
 
 TEST(StructureTarget, AWorldWithoutStructuresIsAnError) {
-  const LoadResult mjcf = LoadScenarioText(
-      "world:\n  mjcf:\n    file: " LANDER_SOURCE_DIR "/tests/scenario/fuzz_corpus/../CMakeLists.txt\n"
-      "mission:\n  trigger:\n    target: {kind: any_structure, nearest: [0, 0]}\n",
-      "s.yaml");
+  const LoadResult mjcf =
+      LoadScenarioText("world:\n  mjcf:\n    file: " LANDER_SOURCE_DIR
+                       "/tests/scenario/fuzz_corpus/../CMakeLists.txt\n"
+                       "mission:\n  trigger:\n    target: {kind: any_structure, nearest: [0, 0]}\n",
+                       "s.yaml");
   ASSERT_FALSE(mjcf.ok());
   EXPECT_THAT(All(mjcf), HasSubstr("the world has no structures (an MJCF file, world.mjcf)"));
   // a generated world with none of the kind

@@ -1,6 +1,7 @@
 lander_add_test(worlds_test LABEL worlds
   SOURCES
     generator_test.cc
+    ground_tiles_test.cc
     ground_truth_test.cc
     mesh_import_test.cc
     structure_test.cc

@@ -55,9 +55,11 @@ TEST(Generate, SameSeedGivesByteIdenticalFilesAndAnotherSeedDiffers) {
     EXPECT_EQ(ReadAll(a / name), ReadAll(b / name)) << name;
     ++files;
   }
-  EXPECT_GE(files, 5u);  // world.xml, three textures, the ground heightfield
+  EXPECT_GE(files, 5u);  // world.xml, three textures, the ground heightfield's tiles
   EXPECT_NE(ReadAll(a / "world.xml"), ReadAll(c / "world.xml"));
-  EXPECT_NE(ReadAll(a / "ground.bin"), ReadAll(c / "ground.bin"));
+  // the middle tile (a 60 m world is nine tiles a side)
+  EXPECT_NE(ReadAll(a / "ground_4_4.bin"), ReadAll(c / "ground_4_4.bin"));
+  EXPECT_FALSE(ReadAll(a / "ground_4_4.bin").empty());
   EXPECT_NE(ReadAll(a / "tex_grain.png"), ReadAll(c / "tex_grain.png"));
 }
 

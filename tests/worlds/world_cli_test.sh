@@ -27,6 +27,9 @@ expect_rejected --camera-pose --camera-pose 1,2,nan
 expect_rejected no_such_file --mesh "$work/no_such_file.obj"
 printf 'this is not a mesh\n' >"$work/garbage.obj"
 expect_rejected garbage.obj --mesh "$work/garbage.obj"
+# too big to hold: the estimate and the keys that set it
+expect_rejected "size_x = 400: with size_y = 400 and ground_cell = 0.1 the world needs about" \
+  --set size_x=400 --set size_y=400 --set ground_cell=0.1
 
 "$lander" world --preset flat_control --seed 1 --camera-pose 0,0,8,0.5 --out "$work/good" >/dev/null ||
   { echo "FAIL: good run"; failures=$((failures + 1)); }
@@ -40,6 +43,14 @@ grep -q '"kind": "car"' "$work/good/gt_structures.json" &&
   grep -q '"footprint"' "$work/good/gt_structures.json" &&
   grep -q '"id": 0,' "$work/good/gt_structures.json" ||
   { echo "FAIL: gt_structures.json lacks the structures"; failures=$((failures + 1)); }
+
+# a city block: 200 m x 200 m at 0.1 m, its ground in 625 tiles of 8 m, its ground truth at 5 cm
+"$lander" world --preset collapsed_block --set size_x=200 --set size_y=200 --set ground_cell=0.1 \
+  --out "$work/city" >/dev/null || { echo "FAIL: city run"; failures=$((failures + 1)); }
+tiles=$(ls "$work/city" | grep -c '^ground_.*\.bin$')
+[ "$tiles" -eq 625 ] || { echo "FAIL: $tiles ground tiles, not 625"; failures=$((failures + 1)); }
+grep -q '"rows": 4000,' "$work/city/gt_height.json" && grep -q '"cols": 4000,' "$work/city/gt_height.json" ||
+  { echo "FAIL: the city's ground truth is not 4000 x 4000 cells"; failures=$((failures + 1)); }
 
 echo "$failures failures"
 [ "$failures" -eq 0 ]

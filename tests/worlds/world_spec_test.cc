@@ -45,8 +45,12 @@ TEST(WorldSpec, InvalidFieldsAreNamed) {
   s.car_count = -1;
   EXPECT_EQ(s.Validate().rfind("car_count", 0), 0u) << s.Validate();
   s = WorldSpec{};
-  s.ground_cell = 1e-4;  // a heightfield of 3.6e11 samples
-  EXPECT_EQ(s.Validate().rfind("ground_cell", 0), 0u) << s.Validate();
+  s.ground_cell = 1e-4;  // a heightfield of 3.6e11 samples: refused with what it would take
+  EXPECT_EQ(s.Validate().rfind("size_x = 60: with size_y = 60 and ground_cell = 0.0001 the world "
+                               "needs about ",
+                               0),
+            0u)
+      << s.Validate();
   GroundTruthOptions g;
   g.safety.max_slope_deg = 95;
   EXPECT_EQ(g.Validate().rfind("safety.max_slope_deg", 0), 0u) << g.Validate();
