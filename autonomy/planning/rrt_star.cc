@@ -192,9 +192,11 @@ RrtStarResult PlanRrtStar(const CollisionChecker& checker, const Eigen::Vector3d
   if (!pdef->hasExactSolution()) {
     result.status = by_time ? RrtStarStatus::kTimeout : RrtStarStatus::kIterationLimit;
     std::ostringstream out;
+    // no wall time in the message: it goes into the mission's log, which the same seed must
+    // reproduce byte for byte (result.time keeps it)
     out << "no path from " << describe(start_W) << " to " << describe(goal_W) << " after "
-        << result.iterations << " iterations in " << result.time << " s ("
-        << (by_time ? "time_limit" : "max_iterations") << " reached)";
+        << result.iterations << " iterations (" << (by_time ? "time_limit" : "max_iterations")
+        << " reached)";
     result.message = out.str();
     return result;
   }
