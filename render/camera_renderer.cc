@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "core/validation.h"
 #include "render/frustum_cull.h"
@@ -27,6 +28,33 @@ int CheckedWidth(const mjModel* model, int width, int height, const RenderOption
   return width;
 }
 
+// mjr_makeContext turns every heightfield into triangles for the gpu, a few hundred bytes a
+// sample, drawn or not: a ground drawn as tiles would be held twice, once for its collision
+// field. so the context is made from a view of the model in which a field that no geom of a
+// shown group draws is 2 x 2 samples (the view shares every other array with the model)
+struct DrawnFieldsView {
+  DrawnFieldsView(const mjModel* model, const mjvOption& option)
+      : view(*model),
+        nrow(model->hfield_nrow, model->hfield_nrow + model->nhfield),
+        ncol(model->hfield_ncol, model->hfield_ncol + model->nhfield) {
+    std::vector<bool> drawn(model->nhfield, false);
+    for (int g = 0; g < model->ngeom; ++g) {
+      const int group = model->geom_group[g];
+      if (model->geom_type[g] == mjGEOM_HFIELD && group >= 0 && group < mjNGROUP &&
+          option.geomgroup[group]) {
+        drawn[model->geom_dataid[g]] = true;
+      }
+    }
+    for (int h = 0; h < model->nhfield; ++h) {
+      if (!drawn[h]) nrow[h] = ncol[h] = 2;
+    }
+    view.hfield_nrow = nrow.data();
+    view.hfield_ncol = ncol.data();
+  }
+  mjModel view;
+  std::vector<int> nrow, ncol;
+};
+
 }  // namespace
 
 CameraRenderer::CameraRenderer(const mjModel* model, int width, int height,
@@ -42,18 +70,6 @@ CameraRenderer::CameraRenderer(const mjModel* model, int width, int height,
   sim::InstallMujocoHandlers();
   if (RenderResult r = gl_.MakeCurrent(); !r.ok()) throw std::runtime_error(r.message);
 
-  mjv_defaultScene(&scene_);
-  mjv_makeScene(model_, &scene_, options_.max_geoms);
-  mjr_defaultContext(&context_);
-  // the context must be current before this: mujoco loads its gl functions from it
-  mjr_makeContext(model_, &context_, mjFONTSCALE_50);
-  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
-  if (context_.currentBuffer != mjFB_OFFSCREEN) {
-    mjr_freeContext(&context_);
-    mjv_freeScene(&scene_);
-    throw std::runtime_error("renderer: mujoco has no off-screen framebuffer");
-  }
-
   // only the physical world: no sites, frames, labels, joints or other decorations
   mjv_defaultOption(&option_);
   for (int i = 0; i < mjNVISFLAG; ++i) option_.flags[i] = 0;
@@ -64,6 +80,19 @@ CameraRenderer::CameraRenderer(const mjModel* model, int width, int height,
   for (int i = 0; i < mjNGROUP; ++i) option_.sitegroup[i] = 0;
   option_.frame = mjFRAME_NONE;
   option_.label = mjLABEL_NONE;
+
+  mjv_defaultScene(&scene_);
+  mjv_makeScene(model_, &scene_, options_.max_geoms);
+  mjr_defaultContext(&context_);
+  // the context must be current before this: mujoco loads its gl functions from it
+  DrawnFieldsView drawn(model_, option_);
+  mjr_makeContext(&drawn.view, &context_, mjFONTSCALE_50);
+  mjr_setBuffer(mjFB_OFFSCREEN, &context_);
+  if (context_.currentBuffer != mjFB_OFFSCREEN) {
+    mjr_freeContext(&context_);
+    mjv_freeScene(&scene_);
+    throw std::runtime_error("renderer: mujoco has no off-screen framebuffer");
+  }
 
   if (!options_.trilinear_filtering) {
     for (int i = 0; i < context_.ntexture; ++i) {

@@ -15,6 +15,13 @@ world:
   size_x: 30
   size_y: 30
   ground_cell: 0.2
+  # the counts this scenario was tuned with (the preset's densities would scale them with the
+  # area)
+  building_count: 6
+  car_count: 6
+  tree_count: 8
+  pole_count: 8
+  broken_wall_count: 6
 
 camera:
   noise:  # the paper's AirSim views are noise-free renders

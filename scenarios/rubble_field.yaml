@@ -11,6 +11,13 @@ world:
   size_x: 30
   size_y: 30
   ground_cell: 0.2
+  # the counts this scenario was tuned with (the preset's densities would scale them with the
+  # area)
+  building_count: 3
+  car_count: 4
+  tree_count: 5
+  pole_count: 6
+  broken_wall_count: 10
 
 depth:
   mode: gt_noise

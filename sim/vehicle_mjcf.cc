@@ -111,6 +111,7 @@ std::string BuildMjcf(const WorldMjcf& world, const VehicleOptions& v,
   }
   x << "    </body>\n"
     << "  </worldbody>\n"
+    << "  <contact>" << world.contact << "\n  </contact>\n"
     << "  <actuator>\n";
   // thrust along the rotor axis plus the rotor's reaction torque about it; dyntype "filter"
   // is mujoco's first-order lag: d(thrust)/dt = (command - thrust) / motor_time_constant

@@ -21,6 +21,7 @@ lander_add_module(worlds
     scene_mjcf.cc
     solid.cc
     spec_overrides.cc
+    static_bodies.cc
     structure.cc
     textures.cc
     world_document.cc

@@ -176,7 +176,7 @@ std::vector<Footprint> AddBuildings(Layout& layout, const WorldSpec& spec) {
   // and so does the debris on the top slabs
   RandomStream slab_debris_rng(spec.seed, "worlds/buildings/slab_debris");
   std::vector<Footprint> out;
-  for (int b = 0; b < spec.building_count; ++b) {
+  for (int b = 0; b < spec.buildings(); ++b) {
     Footprint f;
     bool found = false;
     for (int attempt = 0; attempt < 60 && !found; ++attempt) {

@@ -162,13 +162,13 @@ void AddBrokenWall(Layout& layout, RandomStream& rng, const WorldSpec& spec, int
 
 void AddClutter(Layout& layout, const WorldSpec& spec) {
   RandomStream cars(spec.seed, "worlds/cars");
-  for (int i = 0; i < spec.car_count; ++i) AddCar(layout, cars, spec, i);
+  for (int i = 0; i < spec.cars(); ++i) AddCar(layout, cars, spec, i);
   RandomStream trees(spec.seed, "worlds/trees");
-  for (int i = 0; i < spec.tree_count; ++i) AddTree(layout, trees, spec, i);
+  for (int i = 0; i < spec.trees(); ++i) AddTree(layout, trees, spec, i);
   RandomStream poles(spec.seed, "worlds/poles");
-  for (int i = 0; i < spec.pole_count; ++i) AddPole(layout, poles, spec, i);
+  for (int i = 0; i < spec.poles(); ++i) AddPole(layout, poles, spec, i);
   RandomStream walls(spec.seed, "worlds/broken_walls");
-  for (int i = 0; i < spec.broken_wall_count; ++i) AddBrokenWall(layout, walls, spec, i);
+  for (int i = 0; i < spec.broken_walls(); ++i) AddBrokenWall(layout, walls, spec, i);
 }
 
 }  // namespace lander::worlds

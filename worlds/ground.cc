@@ -57,17 +57,22 @@ void Ground::AddTo(Scene& scene, const std::string& name, const std::string& mat
   const int k = std::max(1, static_cast<int>(std::lround(side / cell_)));
   const std::vector<int> cut_c = TileCuts(cols_, -x0_ / cell_, k);
   const std::vector<int> cut_r = TileCuts(rows_, -y0_ / cell_, k);
-  const bool tiled = cut_c.size() > 2 || cut_r.size() > 2;
+  // the whole grid is also the one field that collides: mujoco 2.2.2 would test every tile
+  // against every moving geom in every step, while one field costs each a box test, and near the
+  // ground only the cells under it (static_bodies.h)
+  const bool one_tile = cut_c.size() == 2 && cut_r.size() == 2;
+  AddTile(scene, name, material, visible && one_tile, true, 0, rows_ - 1, 0, cols_ - 1);
+  if (!visible || one_tile) return;
   for (size_t i = 0; i + 1 < cut_r.size(); ++i) {
     for (size_t j = 0; j + 1 < cut_c.size(); ++j) {
-      AddTile(scene, tiled ? name + "_" + std::to_string(i) + "_" + std::to_string(j) : name,
-              material, visible, cut_r[i], cut_r[i + 1], cut_c[j], cut_c[j + 1]);
+      AddTile(scene, name + "_" + std::to_string(i) + "_" + std::to_string(j), material, true,
+              false, cut_r[i], cut_r[i + 1], cut_c[j], cut_c[j + 1]);
     }
   }
 }
 
 void Ground::AddTile(Scene& scene, const std::string& name, const std::string& material,
-                     bool visible, int r0, int r1, int c0, int c1) const {
+                     bool visible, bool collide, int r0, int r1, int c0, int c1) const {
   HfieldAsset h;
   h.name = name;
   h.nrow = r1 - r0 + 1;
@@ -106,6 +111,7 @@ void Ground::AddTile(Scene& scene, const std::string& name, const std::string& m
   g.pos = Eigen::Vector3d(x0_ + cell_ * c0 + h.half_x, y0_ + cell_ * r0 + h.half_y, lo);
   g.material = material;
   g.visible = visible;
+  g.collide = collide;
   scene.geoms.push_back(g);
 }
 

@@ -18,11 +18,11 @@ class Ground {
 
   double Height(double x, double y) const;  // m; clamped to the grid's edge outside it
   Eigen::AlignedBox2d Area() const;         // m, from the first sample to the last
-  // the heightfield, added to the scene as square tiles at least kTileSide across, each its own
-  // hfield asset and geom named name_ROW_COL (just `name` when one tile holds it all). tiles share
-  // their border samples, so mujoco's surface is the same across a seam as within a tile; a tile
-  // out of a camera's view is not drawn, and one far from a body costs it only a bounding-sphere
-  // test
+  // the heightfield, added to the scene as one field named `name` that collides and, when it
+  // is visible and bigger than a tile, is drawn as square tiles at least kTileSide across
+  // instead, each its own visual-only hfield asset and geom named name_ROW_COL. tiles share their
+  // border samples, so the drawn surface is the same across a seam as within a tile and the same
+  // as the field's; a tile out of a camera's view is not drawn
   void AddTo(Scene& scene, const std::string& name, const std::string& material,
              bool visible) const;
   static constexpr double kTileSide = 8.0;  // m, least side of a tile
@@ -39,7 +39,7 @@ class Ground {
  private:
   // the tile of samples rows r0..r1 and columns c0..c1
   void AddTile(Scene& scene, const std::string& name, const std::string& material, bool visible,
-               int r0, int r1, int c0, int c1) const;
+               bool collide, int r0, int r1, int c0, int c1) const;
 
   std::vector<float> heights_;
   int rows_, cols_;

@@ -102,9 +102,9 @@ double HeapPlan::CoreHeight(double x, double y) const {
 
 std::vector<HeapPlan> PlanHeaps(const WorldSpec& spec) {
   std::vector<HeapPlan> heaps;
-  if (spec.pile_count <= 0) return heaps;
+  if (spec.piles() <= 0) return heaps;
   RandomStream rng(spec.seed, "worlds/piles");
-  for (int k = 0; k < spec.pile_count; ++k) {
+  for (int k = 0; k < spec.piles(); ++k) {
     HeapPlan heap;
     heap.radius = 0.5 * Between(rng, spec.pile_size_min, spec.pile_size_max);
     heap.height = Between(rng, spec.pile_height_min, spec.pile_height_max);
@@ -151,7 +151,8 @@ void AddHeaps(Layout& layout, const WorldSpec& spec, const std::vector<HeapPlan>
     std::vector<Eigen::Vector3d> core;
     for (int i = 0; i < 32; ++i) {
       const double phi = i * M_PI / 16.0;
-      const Eigen::Vector2d p = heap.centre + heap.radius * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+      const Eigen::Vector2d p =
+          heap.centre + heap.radius * Eigen::Vector2d(std::cos(phi), std::sin(phi));
       core.emplace_back(p.x(), p.y(), layout.ground().Height(p.x(), p.y()));
     }
     core.emplace_back(heap.centre.x(), heap.centre.y(),
@@ -171,14 +172,12 @@ void AddHeaps(Layout& layout, const WorldSpec& spec, const std::vector<HeapPlan>
                    structure);
     }
     for (int i = 0; i < blocks; ++i) {
-      DropHeapPiece(layout, rng, heap, street_z, spec.pile_block_size_min,
-                    spec.pile_block_size_max, 0.9,
-                    name + "_block" + std::to_string(i), structure);
+      DropHeapPiece(layout, rng, heap, street_z, spec.pile_block_size_min, spec.pile_block_size_max,
+                    0.9, name + "_block" + std::to_string(i), structure);
     }
     for (int i = 0; i < fine; ++i) {
-      DropHeapPiece(layout, rng, heap, street_z, spec.pile_fine_size_min,
-                    spec.pile_fine_size_max, 1.0,
-                    name + "_fine" + std::to_string(i), structure);
+      DropHeapPiece(layout, rng, heap, street_z, spec.pile_fine_size_min, spec.pile_fine_size_max,
+                    1.0, name + "_fine" + std::to_string(i), structure);
     }
   }
 }

@@ -49,22 +49,29 @@ SafetyMaps ComputeSafety(const cv::Mat& height, const MapFrame& frame,
   }
 
   // per map row, prefix sums of validity, z and column * z: a disc row's sums are then two
-  // lookups, so each cell's plane moments cost one pass over the disc's rows, not its cells
+  // lookups, so each cell's plane moments cost one pass over the disc's rows, not its cells.
+  // a disc spans `side` rows, so only that many rows of sums are held, in a ring (at a 5 cm cell
+  // all rows of a 200 m map would take 380 MB)
   const int rows = frame.rows, cols = frame.cols;
-  std::vector<double> pn(static_cast<size_t>(rows) * (cols + 1)), pz(pn.size()), pcz(pn.size());
-  for (int r = 0; r < rows; ++r) {
-    const float* z = height.ptr<float>(r);
-    double* n = &pn[static_cast<size_t>(r) * (cols + 1)];
-    double* sz = &pz[static_cast<size_t>(r) * (cols + 1)];
-    double* scz = &pcz[static_cast<size_t>(r) * (cols + 1)];
-    n[0] = sz[0] = scz[0] = 0;
-    for (int c = 0; c < cols; ++c) {
-      const bool ok = std::isfinite(z[c]);
-      n[c + 1] = n[c] + (ok ? 1 : 0);
-      sz[c + 1] = sz[c] + (ok ? z[c] : 0);
-      scz[c + 1] = scz[c] + (ok ? double(c) * z[c] : 0);
+  const size_t stride = static_cast<size_t>(cols) + 1;
+  std::vector<double> pn(side * stride), pz(pn.size()), pcz(pn.size());
+  int summed = 0;  // rows whose sums have been taken
+  auto SumRowsTo = [&](int last) {
+    for (; summed <= last; ++summed) {
+      const float* z = height.ptr<float>(summed);
+      const size_t base = static_cast<size_t>(summed % side) * stride;
+      double* n = &pn[base];
+      double* sz = &pz[base];
+      double* scz = &pcz[base];
+      n[0] = sz[0] = scz[0] = 0;
+      for (int c = 0; c < cols; ++c) {
+        const bool ok = std::isfinite(z[c]);
+        n[c + 1] = n[c] + (ok ? 1 : 0);
+        sz[c + 1] = sz[c] + (ok ? z[c] : 0);
+        scz[c + 1] = scz[c] + (ok ? double(c) * z[c] : 0);
+      }
     }
-  }
+  };
 
   const float nan = std::numeric_limits<float>::quiet_NaN();
   SafetyMaps out;
@@ -79,7 +86,7 @@ SafetyMaps ComputeSafety(const cv::Mat& height, const MapFrame& frame,
   auto PlaneMoments = [&](int r, int c) {
     m_z = m_xz = m_yz = 0;
     for (int i = -radius; i <= radius; ++i) {
-      const size_t base = static_cast<size_t>(r + i) * (cols + 1);
+      const size_t base = static_cast<size_t>((r + i) % side) * stride;
       const int lo = c - span[i + radius], hi = c + span[i + radius] + 1;
       if (pn[base + hi] - pn[base + lo] < hi - lo - 0.5) return false;
       const double row_z = pz[base + hi] - pz[base + lo];
@@ -101,6 +108,7 @@ SafetyMaps ComputeSafety(const cv::Mat& height, const MapFrame& frame,
     std::fill(roughness, roughness + cols, nan);
     std::fill(protrusion, protrusion + cols, nan);
     if (r < radius || r + radius >= rows || cols <= 2 * radius) continue;
+    SumRowsTo(r + radius);
     const int c0 = radius, c1 = cols - radius;  // cells whose disc stays on the map
     for (int c = c0; c < c1; ++c) {
       // the whole footprint must lie on surface

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "core/number_text.h"
+#include "worlds/static_bodies.h"
 
 namespace lander::worlds {
 namespace {
@@ -153,7 +154,18 @@ sim::WorldMjcf ToWorldMjcf(const Scene& scene) {
   std::string& w = world.worldbody;
   w += "\n    <light name=\"sun\" directional=\"true\" pos=\"0 0 80\" dir=\"0.25 0.15 -1\""
        " diffuse=\".7 .7 .67\" ambient=\".35 .35 .37\" specular=\"0 0 0\" castshadow=\"false\"/>";
-  for (const Geom& g : scene.geoms) AppendGeom(w, g);
+  const StaticLayout layout = GroupStaticGeoms(scene);
+  for (int i : layout.world_geoms) AppendGeom(w, scene.geoms[i]);
+  for (const StaticBody& body : layout.bodies) {
+    // a static body's mass means nothing, but mujoco wants one (a visual-only body has none)
+    w += "\n    <body name=\"" + body.name +
+         "\">\n      <inertial pos=\"0 0 0\" mass=\"1\" diaginertia=\"1 1 1\"/>";
+    for (int i : body.geoms) AppendGeom(w, scene.geoms[i]);
+    w += "\n    </body>";
+  }
+  for (const auto& [a, b] : layout.excludes) {
+    world.contact += "\n    <exclude body1=\"" + a + "\" body2=\"" + b + "\"/>";
+  }
   return world;
 }
 

@@ -16,7 +16,7 @@ std::string WorldDocument(const sim::WorldMjcf& world, const std::string& model_
          "  </visual>\n"
          "  <asset>" +
          world.assets + "\n  </asset>\n  <worldbody>" + world.worldbody +
-         "\n  </worldbody>\n</mujoco>\n";
+         "\n  </worldbody>\n  <contact>" + world.contact + "\n  </contact>\n</mujoco>\n";
 }
 
 void WriteFile(const std::filesystem::path& path, const std::string& bytes) {

@@ -25,8 +25,26 @@ std::string Fraction(const char* name, double x) {
   return "";
 }
 
-std::string Count(const char* name, int n, int max) {
-  if (n < 0 || n > max) return FieldError(name, n, "must be in [0, " + std::to_string(max) + "]");
+// a count field and its density: the count -1 (the density times the area) or in [0, max], the
+// density in [0, max_density] per hectare, and what it scales to at most max
+std::string ScaledCount(const WorldSpec& w, const char* name, int n, const char* density_name,
+                        double density, int scaled, int max, double max_density) {
+  if (n < kScaleWithArea || n > max) {
+    return FieldError(name, n,
+                      "must be -1 (" + std::string(density_name) + " times the area) or in [0, " +
+                          std::to_string(max) + "]");
+  }
+  if (!IsNonNegative(density) || density > max_density) {
+    std::ostringstream rule;
+    rule << "must be in [0, " << max_density << "] per hectare";
+    return FieldError(density_name, density, rule.str());
+  }
+  if (n == kScaleWithArea && scaled > max) {
+    std::ostringstream why;
+    why << "per hectare over " << w.size_x << " m x " << w.size_y << " m is " << scaled
+        << ", more than " << max << ": lower it or set " << name;
+    return FieldError(density_name, density, why.str());
+  }
   return "";
 }
 
@@ -44,13 +62,17 @@ std::string UnitRange(const char* min_name, double min, const char* max_name, do
 // the heaps' fields: each range in its unit, and the largest heap must fit the area beside the
 // launch pad
 std::string ValidatePiles(const WorldSpec& w) {
-  if (std::string e = Count("pile_count", w.pile_count, 20); !e.empty()) return e;
+  if (std::string e = ScaledCount(w, "pile_count", w.pile_count, "pile_density", w.pile_density,
+                                  w.piles(), 200, 100.0);
+      !e.empty()) {
+    return e;
+  }
   if (std::string e = UnitRange("pile_size_min", w.pile_size_min, "pile_size_max", w.pile_size_max,
                                 2.0, 100.0, "m");
       !e.empty()) {
     return e;
   }
-  if (w.pile_count > 0 &&
+  if (w.piles() > 0 &&
       w.pile_size_max + 2.0 * w.launch_pad_radius + 4.0 > std::min(w.size_x, w.size_y)) {
     return FieldError("pile_size_max", w.pile_size_max,
                       "m, must leave the launch pad and 2 m round a heap inside the area (<= the "
@@ -155,7 +177,11 @@ std::string WorldSpec::Validate() const {
       !e.empty()) {
     return e;
   }
-  if (std::string e = Count("building_count", building_count, 200); !e.empty()) return e;
+  if (std::string e = ScaledCount(*this, "building_count", building_count, "building_density",
+                                  building_density, buildings(), 5000, 400.0);
+      !e.empty()) {
+    return e;
+  }
   if (!IsPositive(building_size_min)) {
     return FieldError("building_size_min", building_size_min, "must be > 0");
   }
@@ -164,7 +190,7 @@ std::string WorldSpec::Validate() const {
       !e.empty()) {
     return e;
   }
-  if (building_count > 0 && building_size_max > 0.5 * std::min(size_x, size_y)) {
+  if (buildings() > 0 && building_size_max > 0.5 * std::min(size_x, size_y)) {
     return FieldError("building_size_max", building_size_max, "must be <= half the area's side");
   }
   if (slab_count_max < 1 || slab_count_max > 8) {
@@ -229,13 +255,30 @@ std::string WorldSpec::Validate() const {
   if (!IsPositive(debris_pile_radius) || debris_pile_radius > 50.0) {
     return FieldError("debris_pile_radius", debris_pile_radius, "must be in (0, 50]");
   }
-  if (std::string e = Count("car_count", car_count, 1000); !e.empty()) return e;
+  if (std::string e = ScaledCount(*this, "car_count", car_count, "car_density", car_density, cars(),
+                                  20000, 1000.0);
+      !e.empty()) {
+    return e;
+  }
   if (std::string e = Fraction("car_overturned_fraction", car_overturned_fraction); !e.empty()) {
     return e;
   }
-  if (std::string e = Count("tree_count", tree_count, 1000); !e.empty()) return e;
-  if (std::string e = Count("pole_count", pole_count, 1000); !e.empty()) return e;
-  if (std::string e = Count("broken_wall_count", broken_wall_count, 1000); !e.empty()) return e;
+  if (std::string e = ScaledCount(*this, "tree_count", tree_count, "tree_density", tree_density,
+                                  trees(), 20000, 1000.0);
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e = ScaledCount(*this, "pole_count", pole_count, "pole_density", pole_density,
+                                  poles(), 20000, 1000.0);
+      !e.empty()) {
+    return e;
+  }
+  if (std::string e =
+          ScaledCount(*this, "broken_wall_count", broken_wall_count, "broken_wall_density",
+                      broken_wall_density, broken_walls(), 20000, 1000.0);
+      !e.empty()) {
+    return e;
+  }
   if (texture_size < 16 || texture_size > 4096) {
     return FieldError("texture_size", texture_size, "must be in [16, 4096]");
   }
@@ -243,6 +286,22 @@ std::string WorldSpec::Validate() const {
     return FieldError("texture_period", texture_period, "must be in (0, 100]");
   }
   return "";
+}
+
+int WorldSpec::Scaled(int count, double per_hectare) const {
+  if (count != kScaleWithArea) return count;
+  const double n = per_hectare * size_x * size_y / 1e4;
+  // a count beyond any cap stays beyond it for Validate to name, without overflowing an int
+  return std::isfinite(n) && n < 1e9 ? static_cast<int>(std::lround(n)) : 1000000000;
+}
+
+void PinCounts(WorldSpec& spec) {
+  spec.building_count = spec.buildings();
+  spec.pile_count = spec.piles();
+  spec.car_count = spec.cars();
+  spec.tree_count = spec.trees();
+  spec.pole_count = spec.poles();
+  spec.broken_wall_count = spec.broken_walls();
 }
 
 std::vector<std::string> PresetNames() {
@@ -254,7 +313,7 @@ WorldSpec Preset(const std::string& name) {
   if (name == "collapsed_block") return s;
   if (name == "rubble_field") {
     // dense debris everywhere, steep slabs: few safe spots
-    s.building_count = 3;
+    s.building_density = 3 / kPresetHectares;
     s.slab_tilt_min_deg = 5.0;
     s.slab_tilt_max_deg = 40.0;
     s.flat_slab_fraction = 0.15;
@@ -263,26 +322,26 @@ WorldSpec Preset(const std::string& name) {
     s.debris_density = 60.0;
     s.debris_clustering = 0.5;
     s.debris_pile_density = 0.6;
-    s.car_count = 4;
-    s.tree_count = 5;
-    s.pole_count = 6;
-    s.broken_wall_count = 10;
+    s.car_density = 4 / kPresetHectares;
+    s.tree_density = 5 / kPresetHectares;
+    s.pole_density = 6 / kPresetHectares;
+    s.broken_wall_density = 10 / kPresetHectares;
     return s;
   }
   if (name == "flat_control") {
     // mostly flat open ground with a little clutter: a sanity world
-    s.building_count = 0;
+    s.building_density = 0.0;
     s.mound_density = 0.0;
     s.ground_roughness = 0.005;
     s.debris_density = 0.5;
     s.debris_clustering = 0.0;
     s.debris_pile_density = 0.0;
     s.debris_size_max = 0.5;
-    s.car_count = 2;
+    s.car_density = 2 / kPresetHectares;
     s.car_overturned_fraction = 0.0;
-    s.tree_count = 2;
-    s.pole_count = 2;
-    s.broken_wall_count = 0;
+    s.tree_density = 2 / kPresetHectares;
+    s.pole_density = 2 / kPresetHectares;
+    s.broken_wall_density = 0.0;
     return s;
   }
   if (name == "debris_pile") {
@@ -290,18 +349,18 @@ WorldSpec Preset(const std::string& name) {
     // level patches a footprint wide are rare on the heaps (2 % to 15 % of a heap's ground
     // truth 0.5 m or more above the street is safe for the vehicle's footprint; worlds test
     // DebrisPile.LevelPatchesOnTheHeapsAreRare)
-    s.building_count = 0;
+    s.building_density = 0.0;
     s.mound_density = 0.3;
     s.mound_height_max = 0.6;
-    s.pile_count = 2;
+    s.pile_density = 2 / kPresetHectares;
     s.debris_density = 3.0;
     s.debris_clustering = 0.0;
     s.debris_pile_density = 0.0;
     s.debris_size_max = 0.8;
-    s.car_count = 3;
-    s.tree_count = 3;
-    s.pole_count = 4;
-    s.broken_wall_count = 3;
+    s.car_density = 3 / kPresetHectares;
+    s.tree_density = 3 / kPresetHectares;
+    s.pole_density = 4 / kPresetHectares;
+    s.broken_wall_density = 3 / kPresetHectares;
     return s;
   }
   const std::vector<std::string> names = PresetNames();

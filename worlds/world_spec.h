@@ -6,6 +6,14 @@
 
 namespace lander::worlds {
 
+// how many buildings, heaps and pieces of clutter a world holds: a count >= 0 is that many;
+// kScaleWithArea (every preset's) takes the matching density, per hectare, times the area,
+// rounded. the presets' densities are the counts they were drawn with for the spec's default
+// 60 m x 60 m area (kPresetHectares), where all of them find room: a bigger world is more of the
+// same place (the shipped 30 m scenarios pin the counts they were tuned with)
+inline constexpr int kScaleWithArea = -1;
+inline constexpr double kPresetHectares = 0.36;
+
 // what a procedural rubble world contains. the area is centred on the world origin, which is the
 // launch point on the ground; a clear flat pad is kept around it. same spec ⇒ same world bytes.
 struct WorldSpec {
@@ -23,11 +31,13 @@ struct WorldSpec {
   double mound_radius_max = 4.0;   // m
 
   // collapsed buildings: broken standing walls around pancaked roof slabs
-  int building_count = 6;
-  double building_size_min = 6.0;   // m, footprint side range
-  double building_size_max = 14.0;  // m
-  int slab_count_max = 3;           // pancaked slabs per building (1..slab_count_max)
-  double slab_thickness = 0.25;     // m
+  int building_count = kScaleWithArea;
+  double building_density = 6 / kPresetHectares;  // per ha (66.7): 6 in the block; a building that
+                                                  // finds no free place is left out
+  double building_size_min = 6.0;                 // m, footprint side range
+  double building_size_max = 14.0;                // m
+  int slab_count_max = 3;                         // pancaked slabs per building (1..slab_count_max)
+  double slab_thickness = 0.25;                   // m
   double slab_tilt_min_deg = 0.0;   // deg, slab tilt range: flat slabs are the real landing sites
   double slab_tilt_max_deg = 35.0;  // deg
   double flat_slab_fraction = 0.4;  // share of top slabs that lie flat (tilt_min)
@@ -60,7 +70,10 @@ struct WorldSpec {
   // cone, under slabs, blocks and fine debris dropped onto it. level patches a footprint wide
   // are the tops of the slabs that came to rest nearly level and stayed clear of the debris
   // that fell after them: pile_level_fraction and the densities set how rare they are
-  int pile_count = 0;                // heaps (each placed away from the launch pad and the others)
+  // heaps (each placed away from the launch pad and the others; one that finds no place is left
+  // out)
+  int pile_count = kScaleWithArea;
+  double pile_density = 0.0;         // per ha
   double pile_size_min = 12.0;       // m, heap diameter range
   double pile_size_max = 20.0;       // m
   double pile_height_min = 2.5;      // m, height of the finished heap above the street
@@ -79,18 +92,33 @@ struct WorldSpec {
   double pile_fine_size_max = 0.3;       // m
 
   // other clutter
-  int car_count = 6;  // cars, many overturned
+  int car_count = kScaleWithArea;            // cars, many overturned
+  double car_density = 6 / kPresetHectares;  // per ha
   double car_overturned_fraction = 0.6;
-  int tree_count = 8;         // uprooted trees: trunk, root plate, canopy
-  int pole_count = 8;         // standing or leaning poles
-  int broken_wall_count = 6;  // free-standing broken walls
+  int tree_count = kScaleWithArea;                   // uprooted trees: trunk, root plate, canopy
+  double tree_density = 8 / kPresetHectares;         // per ha
+  int pole_count = kScaleWithArea;                   // standing or leaning poles
+  double pole_density = 8 / kPresetHectares;         // per ha
+  int broken_wall_count = kScaleWithArea;            // free-standing broken walls
+  double broken_wall_density = 6 / kPresetHectares;  // per ha
 
   // surface texture: every surface carries a seeded noise pattern for stereo matching
   int texture_size = 512;       // px, side of each square texture
   double texture_period = 4.0;  // m, one texture repeat on the surface (texel = period / size)
 
+  // the counts the generators place: the count, or the density times the area
+  int buildings() const { return Scaled(building_count, building_density); }
+  int piles() const { return Scaled(pile_count, pile_density); }
+  int cars() const { return Scaled(car_count, car_density); }
+  int trees() const { return Scaled(tree_count, tree_density); }
+  int poles() const { return Scaled(pole_count, pole_density); }
+  int broken_walls() const { return Scaled(broken_wall_count, broken_wall_density); }
+
   // "" when valid, else the first offending field and why, e.g. "size_x = -1: must be > 0"
   std::string Validate() const;
+
+ private:
+  int Scaled(int count, double per_hectare) const;
 };
 
 // what holding a world costs a run at its peak: the heightfield in the generator, the model and
@@ -107,6 +135,10 @@ WorldFootprint EstimateFootprint(const WorldSpec& spec);
 inline constexpr double kTruthCell = 0.05;
 // bytes one episode may hold for its world: two episodes side by side fit a CI runner of 8 GB
 inline constexpr double kMaxWorldBytes = 3.0e9;
+
+// sets each count that scales with the area to what it is at the spec's present size, so that a
+// later change of size keeps the counts (as a world tuned with them wants)
+void PinCounts(WorldSpec& spec);
 
 // named starting points. throws std::invalid_argument naming the unknown preset (did you mean)
 WorldSpec Preset(const std::string& name);

@@ -118,6 +118,7 @@ sim::WorldMjcf WorldFromMjcf(const std::string& xml, const std::string& dir,
   sim::WorldMjcf world;
   world.assets = Children(xml, "asset", what);
   world.worldbody = Children(xml, "worldbody", what);
+  world.contact = Children(xml, "contact", what);  // the excludes of a world `lander world` wrote
   if (world.worldbody.find("<geom") == std::string::npos &&
       world.worldbody.find("<body") == std::string::npos) {
     throw std::invalid_argument(what + ": the <worldbody> has no geoms: no ground to land on");

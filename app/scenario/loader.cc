@@ -268,12 +268,15 @@ class Loader {
               "bad target: " + kind + " excludes mission.trigger.site and mission.trigger.point");
       }
       if (target.kind == TargetStructureKind::kBuilding) {
-        if (!index) Error(Where(t + "kind"), "bad target: " + kind + " needs " + t + "index");
-        if (nearest) {
-          Error(
-              Where(t + "nearest"),
-              "bad target: " + t + "nearest has no meaning for kind building (use " + t + "index)");
+        if (!index && !nearest) {
+          Error(Where(t + "kind"),
+                "bad target: " + kind + " needs " + t + "index or " + t + "nearest");
         }
+        if (index && nearest) {
+          Error(Where(t + "nearest"),
+                "bad target: " + kind + " takes " + t + "index or " + t + "nearest, not both");
+        }
+        draft_.target.building_nearest = nearest;
         if (target.index < 0) {
           Error(Where(t + "index"), "out of range: " + t + "index = " +
                                         std::to_string(target.index) + ": must be >= 0");

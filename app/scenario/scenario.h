@@ -69,8 +69,9 @@ const char* ToString(TargetStructureKind kind);
 // the structure, and what a real operator would send the vehicle (a point and a radius)
 struct StructureTarget {
   TargetStructureKind kind = TargetStructureKind::kNone;
-  int index = 0;                                      // kBuilding
-  Eigen::Vector2d nearest = Eigen::Vector2d::Zero();  // m, W, kPile and kAnyStructure
+  int index = 0;                                      // kBuilding, by distance from launch
+  Eigen::Vector2d nearest = Eigen::Vector2d::Zero();  // m, W, kPile, kAnyStructure and kBuilding
+  bool building_nearest = false;  // kBuilding: the building nearest `nearest`, not the index-th
   // resolved when the scenario is loaded (LoadScenario):
   int structure_id = -1;                               // worlds::Structure::id
   Eigen::Vector2d centre_W = Eigen::Vector2d::Zero();  // m, its enclosing circle's centre

@@ -131,7 +131,8 @@ void DeclareWorld(Schema& s) {
   Add(s, "world.mesh.max_extent", F(scenario.world.mesh_load.max_extent), "m", "> 0",
       "a larger mesh is taken for a broken file");
   Add(s, "world.mjcf.file", F(mjcf_file), "", "existing file",
-      "a MuJoCo MJCF document whose `<asset>` and `<worldbody>` children are the world, relative "
+      "a MuJoCo MJCF document whose `<asset>`, `<worldbody>` and `<contact>` children are the "
+      "world, relative "
       "to "
       "the scenario file (the vehicle is added to it)");
   Add(s, "world.mjcf.area_min", F(scenario.world.mjcf_area.min()), "m", "< area_max",
@@ -156,8 +157,11 @@ void DeclareWorld(Schema& s) {
       "mound footprint radius range");
   Add(s, "world.mound_radius_max", F(scenario.world.spec.mound_radius_max), "m",
       ">= mound_radius_min", "");
-  Add(s, "world.building_count", F(scenario.world.spec.building_count), "", ">= 0",
-      "collapsed buildings");
+  Add(s, "world.building_count", F(scenario.world.spec.building_count), "", "-1 or 0..5000",
+      "collapsed buildings; -1 (the presets'): building_density times the area");
+  Add(s, "world.building_density", F(scenario.world.spec.building_density), "1/ha", "0..400",
+      "buildings per hectare when building_count is -1 (collapsed_block: 16.7, 6 in 60 m x 60 m); "
+      "one that finds no free place is left out");
   Add(s, "world.building_size_min", F(scenario.world.spec.building_size_min), "m", "> 0",
       "footprint side range");
   Add(s, "world.building_size_max", F(scenario.world.spec.building_size_max), "m",
@@ -203,8 +207,11 @@ void DeclareWorld(Schema& s) {
       ">= 0", "extra piles beside those at buildings");
   Add(s, "world.debris_pile_radius", F(scenario.world.spec.debris_pile_radius), "m", "> 0",
       "spread of a pile");
-  Add(s, "world.pile_count", F(scenario.world.spec.pile_count), "", "0..20",
-      "large heaps of slabs, blocks and fine debris (the debris_pile preset: 2)");
+  Add(s, "world.pile_count", F(scenario.world.spec.pile_count), "", "-1 or 0..200",
+      "large heaps of slabs, blocks and fine debris; -1 (the presets'): pile_density times the "
+      "area");
+  Add(s, "world.pile_density", F(scenario.world.spec.pile_density), "1/ha", "0..100",
+      "heaps per hectare when pile_count is -1 (debris_pile: 5.6, 2 in 60 m x 60 m)");
   Add(s, "world.pile_size_min", F(scenario.world.spec.pile_size_min), "m", "2..100",
       "heap diameter range");
   Add(s, "world.pile_size_max", F(scenario.world.spec.pile_size_max), "m",
@@ -237,14 +244,25 @@ void DeclareWorld(Schema& s) {
       "fine debris size range (longest side)");
   Add(s, "world.pile_fine_size_max", F(scenario.world.spec.pile_fine_size_max), "m",
       ">= pile_fine_size_min, <= 2", "");
-  Add(s, "world.car_count", F(scenario.world.spec.car_count), "", ">= 0", "cars, many overturned");
+  Add(s, "world.car_count", F(scenario.world.spec.car_count), "", "-1 or 0..20000",
+      "cars, many overturned; -1 (the presets'): car_density times the area");
+  Add(s, "world.car_density", F(scenario.world.spec.car_density), "1/ha", "0..1000",
+      "cars per hectare when car_count is -1");
   Add(s, "world.car_overturned_fraction", F(scenario.world.spec.car_overturned_fraction), "",
       "0..1", "");
-  Add(s, "world.tree_count", F(scenario.world.spec.tree_count), "", ">= 0", "uprooted trees");
-  Add(s, "world.pole_count", F(scenario.world.spec.pole_count), "", ">= 0",
-      "standing or leaning poles");
-  Add(s, "world.broken_wall_count", F(scenario.world.spec.broken_wall_count), "", ">= 0",
-      "free-standing broken walls");
+  Add(s, "world.tree_count", F(scenario.world.spec.tree_count), "", "-1 or 0..20000",
+      "uprooted trees; -1 (the presets'): tree_density times the area");
+  Add(s, "world.tree_density", F(scenario.world.spec.tree_density), "1/ha", "0..1000",
+      "trees per hectare when tree_count is -1");
+  Add(s, "world.pole_count", F(scenario.world.spec.pole_count), "", "-1 or 0..20000",
+      "standing or leaning poles; -1 (the presets'): pole_density times the area");
+  Add(s, "world.pole_density", F(scenario.world.spec.pole_density), "1/ha", "0..1000",
+      "poles per hectare when pole_count is -1");
+  Add(s, "world.broken_wall_count", F(scenario.world.spec.broken_wall_count), "", "-1 or 0..20000",
+      "free-standing broken walls; -1 (the presets'): broken_wall_density times "
+      "the area");
+  Add(s, "world.broken_wall_density", F(scenario.world.spec.broken_wall_density), "1/ha", "0..1000",
+      "broken walls per hectare when broken_wall_count is -1");
   Add(s, "world.texture_size", F(scenario.world.spec.texture_size), "px", "",
       "side of each square surface texture");
   Add(s, "world.texture_period", F(scenario.world.spec.texture_period), "m", "> 0",
@@ -751,13 +769,14 @@ void DeclareMission(Schema& s) {
        {"building", TargetStructureKind::kBuilding},
        {"pile", TargetStructureKind::kPile},
        {"any_structure", TargetStructureKind::kAnyStructure}},
-      "building: the target.index-th building from the launch point; pile: the "
-      "debris pile nearest target.nearest; any_structure: the structure of any "
-      "kind nearest target.nearest; none: no structure");
+      "building: the target.index-th building from the launch point, or the building nearest "
+      "target.nearest; pile: the debris pile nearest target.nearest; any_structure: the "
+      "structure of any kind nearest target.nearest; none: no structure");
   Add(s, m + "trigger.target.index", F(target.index), "", ">= 0, < buildings",
       "building: 0 is the building nearest the launch point, 1 the next, ...");
   Add(s, m + "trigger.target.nearest", F(target.nearest), "m", "finite",
-      "pile, any_structure: the W point (x, y) the structure nearest to is meant");
+      "building (instead of index), pile, any_structure: the W point (x, y) the structure "
+      "nearest to is meant");
 }
 
 void DeclareScoring(Schema& s) {

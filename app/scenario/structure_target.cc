@@ -23,7 +23,7 @@ std::optional<TargetProblem> ResolveTarget(const std::vector<worlds::Structure>&
     return TargetProblem{"mission.trigger.target.kind",
                          "bad target: mission.trigger.target: the world has no structures"};
   }
-  if (target.kind == TargetStructureKind::kBuilding) {
+  if (target.kind == TargetStructureKind::kBuilding && !target.building_nearest) {
     std::vector<const worlds::Structure*> buildings;
     for (const worlds::Structure& s : structures) {
       if (s.kind == StructureKind::kBuilding) buildings.push_back(&s);
@@ -49,11 +49,15 @@ std::optional<TargetProblem> ResolveTarget(const std::vector<worlds::Structure>&
     Resolve(*buildings[target.index], target);
     return std::nullopt;
   }
-  const bool pile = target.kind == TargetStructureKind::kPile;
+  // the structure of the kind nearest the point: the least gap, then the nearest centre
+  const std::optional<StructureKind> only =
+      target.kind == TargetStructureKind::kPile       ? std::optional(StructureKind::kPile)
+      : target.kind == TargetStructureKind::kBuilding ? std::optional(StructureKind::kBuilding)
+                                                      : std::nullopt;
   const worlds::Structure* best = nullptr;
   double best_gap = 0.0, best_centre = 0.0;
   for (const worlds::Structure& s : structures) {
-    if (pile && s.kind != StructureKind::kPile) continue;
+    if (only && s.kind != *only) continue;
     const double gap = s.DistanceTo(target.nearest);
     const double centre = (s.centre - target.nearest).norm();
     if (!best || gap < best_gap || (gap == best_gap && centre < best_centre)) {
@@ -63,8 +67,10 @@ std::optional<TargetProblem> ResolveTarget(const std::vector<worlds::Structure>&
     }
   }
   if (!best) {
-    return TargetProblem{"mission.trigger.target.kind",
-                         "bad target: mission.trigger.target.kind = pile: the world has no pile"};
+    const std::string kind = only == StructureKind::kPile ? "pile" : "building";
+    return TargetProblem{
+        "mission.trigger.target.kind",
+        "bad target: mission.trigger.target.kind = " + kind + ": the world has no " + kind};
   }
   Resolve(*best, target);
   return std::nullopt;

@@ -19,6 +19,19 @@
 // what it lacks: a weight cap (the running average weighs every frame alike, which suits a
 // static world), NaN depth (invalid pixels are passed to it as 0, which it skips), and a
 // thread count of its own (see TsdfMapOptions::threads). the open3d types stay in tsdf_map.cc.
+//
+// bounded memory over a long survey (issue #17): open3d keeps every block it ever allocated,
+// ~0.15 MB per m^2 of terrain seen (1.5 GB for 100 m x 100 m). so blocks farther than
+// resident_radius from the camera are streamed to a temporary file and dropped (std::tmpfile():
+// unnamed, gone with the map; in /tmp whatever TMPDIR says, so a tmpfs /tmp holds it in memory).
+// before each frame the blocks open3d will touch are predicted the way its Integrate finds them
+// and spilled ones read back, so a revisit fuses into the same voxels (no second surface). the
+// extent is not capped: the operator gets the whole survey's mesh, extracted in tiles of blocks,
+// each with copies of the neighbour faces marching cubes reads across its border, so no block is
+// meshed twice and no crack opens between tiles. resident memory is then bounded by the disc
+// around the camera; the file holds the rest (128 KiB a block: 32 bytes a voxel, the exact floats
+// and doubles, so that a re-read block is bit for bit what was spilled and the mesh is the
+// no-spill one).
 
 #include <Eigen/Geometry>
 #include <cstddef>
@@ -45,6 +58,17 @@ struct TsdfMapOptions {
   // single-threaded and parallel monte carlo runs from oversubscribing the cores: under load,
   // open3d's spinning openmp threads took 840 ms a frame instead of 40 ms
   int threads = 1;
+  // m, blocks whose centre is farther than this from the camera (horizontally) are spilled to
+  // the map's temporary file and read back when a frame touches them again. any value gives
+  // the same mesh; the radius trades memory for re-reads. 30 m: the default camera (75 x 60
+  // deg) looking down sees at most 19.3 m sideways at max_range (the footprint's half diagonal
+  // at 20 m), and a block it touches has its centre within 1.6 m of a point it saw (half the
+  // block's diagonal and the truncation): a survey never spills a block it is still seeing, with
+  // ~9 m to spare (tilted any way, the camera sees up to 27.9 m sideways: still inside). resident
+  // memory is then at most the disc's, ~0.15 MB per m^2 of flat terrain: ~420 MB at 30 m,
+  // whatever the survey's size; less on a lawn mower, as a spilled block comes back only when a
+  // frame touches it (Mapping/LongSurvey/Tsdf: 105 MB at most). infinity: never spill
+  double resident_radius = 30.0;
 
   std::string Validate() const;
 };
@@ -52,6 +76,10 @@ struct TsdfMapOptions {
 enum class TsdfStatus {
   kOk,
   kInvalidInput,  // wrong image type or size, bad intrinsics or a non-finite pose; nothing fused
+  // the spill file could not be created, written or read (message: which block, the os error).
+  // a failed read fuses nothing (fusing would start that block afresh: a second surface); a
+  // failed write keeps the block in memory (the frame is fused, memory is no longer bounded)
+  kSpillFailed,
 };
 const char* ToString(TsdfStatus status);
 
@@ -61,6 +89,11 @@ struct TsdfIntegrateResult {
   int valid_pixels = 0;  // depth pixels inside [min_range, max_range] that were fused
 
   bool ok() const { return status == TsdfStatus::kOk; }
+};
+
+struct TsdfMeshStats {
+  std::size_t peak_bytes = 0;  // voxel storage while meshing: the resident blocks and the tile's
+  int tiles = 0;               // tiles meshed (0: nothing was spilled, one pass of open3d)
 };
 
 class TsdfMap {
@@ -81,12 +114,19 @@ class TsdfMap {
                                 const Eigen::Isometry3d& T_W_C);
 
   // the zero crossing of the field by marching cubes, with interpolated voxel colours and
-  // area-weighted vertex normals. same frames in the same order => the same mesh
-  TriangleMesh ExtractMesh() const;
+  // area-weighted vertex normals, over the whole survey: spilled blocks too. same frames in the
+  // same order => the same mesh. with nothing spilled it is open3d's own extraction; else the
+  // same triangles, vertices and colours in tile order, normals equal to rounding (their sums
+  // run in another order; and where a voxel's tsdf is exactly 0 on a tile border, vertices of
+  // distinct edges meeting there at one point are joined). throws std::runtime_error when the
+  // spill file cannot be read (a mesh with holes would pass for the survey's). not concurrently
+  // with Integrate or another ExtractMesh: they share the file
+  TriangleMesh ExtractMesh(TsdfMeshStats* stats = nullptr) const;
 
   int frames() const { return frames_; }
-  std::size_t blocks() const;        // allocated blocks
-  std::size_t memory_bytes() const;  // voxel storage of the allocated blocks
+  std::size_t blocks() const;          // resident (in memory) blocks
+  std::size_t memory_bytes() const;    // voxel storage of the resident blocks
+  std::size_t spilled_blocks() const;  // blocks in the spill file, not in memory
   const TsdfMapOptions& options() const { return options_; }
 
  private:

@@ -18,6 +18,12 @@ world:
   size_y: 36
   ground_cell: 0.2
   building_count: 4
+  # the clutter counts the suite was calibrated with (the preset's densities would scale them
+  # with the area)
+  car_count: 6
+  tree_count: 8
+  pole_count: 8
+  broken_wall_count: 6
   building_size_min: 8
   building_size_max: 12
   slab_count_max: 3

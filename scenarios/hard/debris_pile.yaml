@@ -13,6 +13,12 @@ world:
   size_y: 46
   ground_cell: 0.25
   pile_count: 1
+  # the clutter counts the suite was calibrated with (the preset's densities would scale them
+  # with the area)
+  car_count: 3
+  tree_count: 3
+  pole_count: 4
+  broken_wall_count: 3
   pile_size_min: 12
   pile_size_max: 18
 

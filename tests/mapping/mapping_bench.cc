@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "autonomy/mapping/occupancy_map.h"
@@ -113,20 +114,41 @@ BENCHMARK(BM_TsdfExtractMesh)
 // the maps see only depth and poses), and slopes 2 deg so that it crosses the voxel layers
 // instead of lying on a block face. one iteration flies the survey and its time is the sum of the
 // insertions; start is the first kWindow frames, end the last: the median insertion time of each
-// and the map's memory after each
+// and the map's memory after each. the TSDF's memory is its resident blocks (it spills those past
+// resident_radius to a file): also their peak over the survey, and at the end the whole survey's
+// mesh, its time and the voxel memory held while meshing (mesh_peak_MB: resident + one tile)
 constexpr std::size_t kWindow = 50;
 
-void Fuse(OccupancyMap& map, const test_support::Image& image, const msgs::CameraIntrinsics& k,
-          const Eigen::Isometry3d& T_W_C) {
+// "" or why the frame failed (the TSDF's spill file)
+std::string Fuse(OccupancyMap& map, const test_support::Image& image,
+                 const msgs::CameraIntrinsics& k, const Eigen::Isometry3d& T_W_C) {
   map.Insert(image.depth, k, T_W_C);
+  return "";
 }
-void Fuse(TsdfMap& map, const test_support::Image& image, const msgs::CameraIntrinsics& k,
-          const Eigen::Isometry3d& T_W_C) {
-  map.Integrate(image.depth, image.left, k, T_W_C);
+std::string Fuse(TsdfMap& map, const test_support::Image& image, const msgs::CameraIntrinsics& k,
+                 const Eigen::Isometry3d& T_W_C) {
+  return map.Integrate(image.depth, image.left, k, T_W_C).message;
 }
 
 double MemoryMB(const OccupancyMap& map) { return map.tree().memoryUsage() / 1e6; }
 double MemoryMB(const TsdfMap& map) { return map.memory_bytes() / 1e6; }
+
+// after each frame, the TSDF only (octomap's memoryUsage walks its tree)
+void Observe(const OccupancyMap&, double&) {}
+void Observe(const TsdfMap& map, double& peak_mb) { peak_mb = std::max(peak_mb, MemoryMB(map)); }
+
+void Finish(const OccupancyMap&, benchmark::State&) {}
+void Finish(const TsdfMap& map, benchmark::State& state) {
+  state.counters["spilled_blocks"] = static_cast<double>(map.spilled_blocks());
+  TsdfMeshStats stats;
+  const auto t0 = std::chrono::steady_clock::now();
+  const TriangleMesh mesh = map.ExtractMesh(&stats);
+  state.counters["mesh_ms"] =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  state.counters["mesh_peak_MB"] = stats.peak_bytes / 1e6;
+  state.counters["mesh_tiles"] = stats.tiles;
+  state.counters["mesh_vertices"] = static_cast<double>(mesh.vertices_W.size());
+}
 
 double Median(std::vector<double> v) {
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -145,15 +167,20 @@ void BM_LongSurvey(benchmark::State& state) {
   for (auto _ : state) {
     Map map{Options{}};
     std::vector<double> ms;
-    double start_mb = 0.0;
+    double start_mb = 0.0, peak_mb = 0.0;
     for (const Eigen::Vector3d& p_W : positions) {
       const Eigen::Isometry3d T_W_C = test_support::LookingDown(p_W);
       const test_support::Image image = test_support::Render(ground, k, T_W_C);
       const auto t0 = std::chrono::steady_clock::now();
-      Fuse(map, image, k, T_W_C);
+      const std::string error = Fuse(map, image, k, T_W_C);
       ms.push_back(
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      if (!error.empty()) {
+        state.SkipWithError(error.c_str());
+        return;
+      }
       if (ms.size() == kWindow) start_mb = MemoryMB(map);
+      Observe(map, peak_mb);
     }
     const double start_ms = Median({ms.begin(), ms.begin() + kWindow});
     const double end_ms = Median({ms.end() - kWindow, ms.end()});
@@ -166,6 +193,8 @@ void BM_LongSurvey(benchmark::State& state) {
     state.counters["end_over_start"] = end_ms / start_ms;
     state.counters["start_MB"] = start_mb;
     state.counters["end_MB"] = MemoryMB(map);
+    if (peak_mb > 0.0) state.counters["peak_MB"] = peak_mb;
+    Finish(map, state);
   }
 }
 BENCHMARK_TEMPLATE(BM_LongSurvey, OccupancyMap, OccupancyMapOptions)

@@ -1,17 +1,22 @@
 // the operator's mesh on analytic scenes: exact depth of a plane, a box and a sphere from known
-// poses must give a mesh on the true surface, coloured from the image, that survives export.
+// poses must give a mesh on the true surface, coloured from the image, that survives export; and
+// a map that spills far blocks to a file must give the mesh of one that keeps them all.
 #include "autonomy/mapping/tsdf_map.h"
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 
 #include <algorithm>
+#include <array>
 #include <assimp/Importer.hpp>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 #include <vector>
 
 #include "autonomy/mapping/mesh_writer.h"
@@ -90,6 +95,14 @@ TEST(TsdfMap, DefaultOptionsAreValidAndBadOnesNamed) {
   o.threads = -1;
   EXPECT_NE(o.Validate().find("threads"), std::string::npos);
   EXPECT_THROW(TsdfMap{o}, std::invalid_argument);
+  for (double radius : {0.0, -1.0, double(NAN)}) {
+    o = TsdfMapOptions{};
+    o.resident_radius = radius;
+    EXPECT_NE(o.Validate().find("resident_radius"), std::string::npos) << radius;
+    EXPECT_THROW(TsdfMap{o}, std::invalid_argument);
+  }
+  o.resident_radius = INFINITY;  // never spill
+  EXPECT_EQ(o.Validate(), "");
 }
 
 TEST(TsdfMap, PlaneMeshLiesOnThePlaneFacesUpAndTakesItsColours) {
@@ -254,6 +267,223 @@ TEST(TsdfMap, GreyImagesColourTheMeshGrey) {
   for (const Eigen::Vector3f& c : mesh.colours) {
     ASSERT_LT((c - Eigen::Vector3f::Constant(0.2f)).norm(), 1e-3);
   }
+}
+
+// ---- bounded memory: blocks past resident_radius spilled to a file ----
+
+// the surface two meshes of one field share whatever order their blocks were met in: vertices
+// (position, colour) and triangles (their vertices' positions from the least one on, winding
+// kept) sorted, compared exactly; normals, sums over the triangles in mesh order, to rounding
+void ExpectSameSurface(const TriangleMesh& a, const TriangleMesh& b) {
+  using Point = std::array<double, 3>;
+  const auto point = [](const Eigen::Vector3d& p) { return Point{p.x(), p.y(), p.z()}; };
+  struct Sorted {
+    std::vector<std::tuple<Point, Point, Point>> vertices;  // position, colour, normal
+    std::vector<std::array<Point, 3>> triangles;
+  };
+  const auto sorted = [&](const TriangleMesh& m) {
+    Sorted s;
+    for (std::size_t i = 0; i < m.vertices_W.size(); ++i) {
+      s.vertices.emplace_back(point(m.vertices_W[i]), point(m.colours[i].cast<double>()),
+                              point(m.normals_W[i]));
+    }
+    for (const Eigen::Vector3i& t : m.triangles) {
+      std::array<Point, 3> p = {point(m.vertices_W[t(0)]), point(m.vertices_W[t(1)]),
+                                point(m.vertices_W[t(2)])};
+      std::rotate(p.begin(), std::min_element(p.begin(), p.end()), p.end());
+      s.triangles.push_back(p);
+    }
+    std::sort(s.vertices.begin(), s.vertices.end());
+    std::sort(s.triangles.begin(), s.triangles.end());
+    return s;
+  };
+  const Sorted sa = sorted(a), sb = sorted(b);
+  ASSERT_EQ(sa.vertices.size(), sb.vertices.size());
+  ASSERT_EQ(sa.triangles.size(), sb.triangles.size());
+  EXPECT_TRUE(sa.triangles == sb.triangles);
+  std::size_t moved = 0, recoloured = 0;
+  double normal = 0.0;
+  for (std::size_t i = 0; i < sa.vertices.size(); ++i) {
+    const auto& [pa, ca, na] = sa.vertices[i];
+    const auto& [pb, cb, nb] = sb.vertices[i];
+    moved += pa != pb;
+    recoloured += ca != cb;
+    for (int k = 0; k < 3; ++k) normal = std::max(normal, std::abs(na[k] - nb[k]));
+  }
+  EXPECT_EQ(moved, 0u);
+  EXPECT_EQ(recoloured, 0u);
+  EXPECT_LT(normal, 1e-9);
+}
+
+bool SameBytes(const TriangleMesh& a, const TriangleMesh& b) {
+  return a.vertices_W == b.vertices_W && a.normals_W == b.normals_W && a.colours == b.colours &&
+         a.triangles == b.triangles;
+}
+
+TsdfMapOptions Radius(double resident_radius) {
+  TsdfMapOptions o;
+  o.resident_radius = resident_radius;
+  return o;
+}
+
+// ground and a box, tile borders (x = 0, y = 0) through the box
+Scene GroundAndBox() {
+  Scene scene = Ground();
+  scene.boxes.push_back({{-1.05, -0.85, 0.0}, {0.95, 1.15, 1.5}});
+  return scene;
+}
+
+// lanes along x at 6 m over a 24 m x 8 m strip, 4 m apart, so that each lane sees the last one's
+// ground again after flying away from it, and a frame every metre
+std::vector<Eigen::Isometry3d> Strip() {
+  std::vector<Eigen::Isometry3d> poses;
+  for (int lane = 0; lane < 3; ++lane) {
+    for (int i = 0; i <= 24; ++i) {
+      const double x = lane % 2 == 0 ? -12.0 + i : 12.0 - i, y = -4.0 + 4.0 * lane;
+      poses.push_back(LookAt({x, y, 6.0}, {x, y, 0.0}));
+    }
+  }
+  return poses;
+}
+
+TEST(TsdfMap, NothingSpilledIsOpenThreeDsOwnMesh) {
+  const TsdfMap near = Fuse(GroundAndBox(), Survey(false));  // the default radius: 30 m
+  const TsdfMap all = Fuse(GroundAndBox(), Survey(false), Radius(INFINITY));
+  EXPECT_EQ(near.spilled_blocks(), 0u);
+  TsdfMeshStats stats;
+  const TriangleMesh mesh = near.ExtractMesh(&stats);
+  EXPECT_EQ(stats.tiles, 0);
+  EXPECT_EQ(stats.peak_bytes, near.memory_bytes());
+  EXPECT_TRUE(SameBytes(mesh, all.ExtractMesh()));
+}
+
+TEST(TsdfMap, SpillingGivesTheMeshOfAMapThatKeepsEverything) {
+  // 6 m: under the reach of a frame (5.8 m to its footprint's corner), so that blocks are also
+  // spilled and read back from one frame to the next, besides on the lanes' revisits
+  const TsdfMap spilling = Fuse(GroundAndBox(), Strip(), Radius(6.0));
+  const TsdfMap keeping = Fuse(GroundAndBox(), Strip(), Radius(INFINITY));
+  std::printf("  measured: %zu blocks resident, %zu spilled; %zu kept\n", spilling.blocks(),
+              spilling.spilled_blocks(), keeping.blocks());
+  EXPECT_EQ(keeping.spilled_blocks(), 0u);
+  EXPECT_GT(spilling.spilled_blocks(), spilling.blocks());
+  EXPECT_EQ(spilling.blocks() + spilling.spilled_blocks(), keeping.blocks());
+  TsdfMeshStats stats;
+  const TriangleMesh mesh = spilling.ExtractMesh(&stats);
+  EXPECT_GE(stats.tiles, 4);  // 24 m x 12 m seen, in 12.8 m tiles
+  ASSERT_GT(mesh.triangles.size(), 10000u);
+  ExpectSameSurface(mesh, keeping.ExtractMesh());
+  // and the same frames give the same bytes
+  EXPECT_TRUE(SameBytes(mesh, Fuse(GroundAndBox(), Strip(), Radius(6.0)).ExtractMesh()));
+}
+
+TEST(TsdfMap, ARevisitAfterSpillingFusesIntoTheSameVoxels) {
+  // over the box, 30 m east (the box's blocks spilled), and back over it from other poses
+  std::vector<Eigen::Isometry3d> poses;
+  for (double x = -2.0; x <= 2.0; x += 1.0) poses.push_back(LookAt({x, 0, 6}, {x, 0, 0}));
+  for (double x = 4.0; x <= 30.0; x += 2.0) poses.push_back(LookAt({x, 0, 6}, {x, 0, 0}));
+  const std::size_t away = poses.size();
+  for (double x = 2.5; x >= -2.5; x -= 1.0) poses.push_back(LookAt({x, 1, 6}, {x, 0, 0}));
+  TsdfMap spilling{Radius(8.0)};
+  TsdfMap keeping{Radius(INFINITY)};
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
+  const Scene scene = GroundAndBox();
+  std::size_t resident_away = 0, spilled_away = 0;
+  for (std::size_t i = 0; i < poses.size(); ++i) {
+    const Image f = Render(scene, K, poses[i]);
+    ASSERT_TRUE(spilling.Integrate(f.depth, f.left, K, poses[i]).ok());
+    ASSERT_TRUE(keeping.Integrate(f.depth, f.left, K, poses[i]).ok());
+    if (i + 1 == away) {
+      resident_away = spilling.blocks();
+      spilled_away = spilling.spilled_blocks();
+    }
+  }
+  std::printf("  measured: away %zu resident, %zu spilled; back %zu resident, %zu spilled\n",
+              resident_away, spilled_away, spilling.blocks(), spilling.spilled_blocks());
+  // at x = 30 only blocks within 8 m of it are in memory: the box's are in the file
+  EXPECT_GT(spilled_away, resident_away);
+  // a block read back and fused again: no second box top over the first, the mesh of a map that
+  // never let go of it
+  const TriangleMesh mesh = spilling.ExtractMesh();
+  ExpectSameSurface(mesh, keeping.ExtractMesh());
+  int top = 0;
+  double highest = -1.0;
+  for (const Eigen::Vector3d& p : mesh.vertices_W) {
+    top += std::abs(p.x()) < 0.8 && std::abs(p.y()) < 0.8 && p.z() > 1.4;
+    highest = std::max(highest, p.z());
+  }
+  EXPECT_NEAR(highest, 1.5, 0.01);
+  EXPECT_GT(top, 100);
+}
+
+TEST(TsdfMap, ResidentMemoryStaysBoundedOverALongSurveyAndTheMeshCoversIt) {
+  // 40 m x 40 m in lanes 8 m apart at 10 m, a frame every 2 m
+  const double radius = 12.0;
+  const Scene scene = GroundAndBox();
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
+  TsdfMap map{Radius(radius)};
+  std::size_t most = 0;
+  for (double y = -20.0, lane = 0; y <= 20.0; y += 8.0, ++lane) {
+    for (double i = 0; i <= 40.0; i += 2.0) {
+      const double x = static_cast<int>(lane) % 2 == 0 ? -20.0 + i : 20.0 - i;
+      const Eigen::Isometry3d T = LookAt({x, y, 10}, {x, y, 0});
+      const Image f = Render(scene, K, T);
+      ASSERT_TRUE(map.Integrate(f.depth, f.left, K, T).ok());
+      EXPECT_EQ(map.memory_bytes(), map.blocks() * 16 * 16 * 16 * 48);  // 48 bytes a voxel
+      most = std::max(most, map.blocks());
+    }
+  }
+  // resident: the block columns whose centre is within the radius, two layers of them around
+  // z = 0 (the truncation reaches under the ground's block layer), and the box's
+  const double columns = M_PI * std::pow(radius / 1.6 + 0.71, 2);
+  const std::size_t bound = static_cast<std::size_t>(2 * columns) + 8;
+  const std::size_t all = map.blocks() + map.spilled_blocks();
+  std::printf("  measured: at most %zu blocks resident (bound %zu) of %zu\n", most, bound, all);
+  EXPECT_LE(most, bound);
+  EXPECT_GT(all, 2 * bound);  // the survey held in memory would break it
+  TsdfMeshStats stats;
+  const TriangleMesh mesh = map.ExtractMesh(&stats);
+  // meshing holds the resident blocks and a tile at a time, not the survey
+  EXPECT_LT(stats.peak_bytes, map.memory_bytes() + 300 * map.memory_bytes() / map.blocks());
+  Eigen::AlignedBox3d seen;
+  for (const Eigen::Vector3d& p : mesh.vertices_W) seen.extend(p);
+  EXPECT_LT(seen.min().x(), -25.0);
+  EXPECT_GT(seen.max().x(), 25.0);
+  EXPECT_LT(seen.min().y(), -23.0);
+  EXPECT_GT(seen.max().y(), 23.0);
+  EXPECT_LE(MedianDistance(mesh, scene), 0.02);
+}
+
+TEST(TsdfMap, ASpillFileThatCannotBeWrittenIsReportedAndTheBlocksKept) {
+  // a file size limit of 0: the spill file can be created but not written (EFBIG, its signal
+  // ignored), as on a full disk
+  rlimit previous{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &previous), 0);
+  const auto signal_before = std::signal(SIGXFSZ, SIG_IGN);
+  rlimit none = previous;
+  none.rlim_cur = 0;
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &none), 0);
+  TsdfMap map{Radius(6.0)};
+  const msgs::CameraIntrinsics K = msgs::CameraIntrinsics::FromFovy(320, 240, 60.0);
+  std::vector<TsdfIntegrateResult> results;
+  for (const Eigen::Isometry3d& T : Strip()) {
+    const Image f = Render(GroundAndBox(), K, T);
+    results.push_back(map.Integrate(f.depth, f.left, K, T));
+  }
+  setrlimit(RLIMIT_FSIZE, &previous);
+  std::signal(SIGXFSZ, signal_before);
+  const auto failed = std::find_if(results.begin(), results.end(),
+                                   [](const TsdfIntegrateResult& r) { return !r.ok(); });
+  ASSERT_NE(failed, results.end());
+  EXPECT_EQ(failed->status, TsdfStatus::kSpillFailed);
+  EXPECT_NE(failed->message.find("tsdf spill file: cannot write block"), std::string::npos)
+      << failed->message;
+  EXPECT_NE(failed->message.find("File too large"), std::string::npos) << failed->message;
+  std::printf("  message: %s\n", failed->message.c_str());
+  // every frame fused, nothing lost: the blocks stayed
+  EXPECT_EQ(map.frames(), static_cast<int>(results.size()));
+  EXPECT_EQ(map.spilled_blocks(), 0u);
+  ExpectSameSurface(map.ExtractMesh(),
+                    Fuse(GroundAndBox(), Strip(), Radius(INFINITY)).ExtractMesh());
 }
 
 // ---- export ----

@@ -104,7 +104,7 @@ TEST(FrustumCull, DropsTheGroundTilesWhollyOutsideTheView) {
   worlds::AddStandardMaterials(world, 0, 64, 4.0);
   const worlds::Ground ground(std::vector<float>(81 * 81, 0.0f), 81, 81, -20, -20, 0.5);
   ground.AddTo(world, "ground", worlds::materials::kGround, true);
-  ASSERT_EQ(world.geoms.size(), 25u);
+  ASSERT_EQ(world.geoms.size(), 26u);  // the collision field, never drawn, and 5 x 5 tiles
   TestScene scene = MakeScene(worlds::ToWorldMjcf(world));
   scene.PlaceLeftCamera(Eigen::Vector3d(0.0, 0.0, 10.0));
   LeftView view(scene);

@@ -44,6 +44,27 @@ TEST(StructureTarget, TheNthBuildingFromTheLaunchPointIsResolvedIntoCentreAndRad
   EXPECT_EQ(r.scenario->success.min_height_above_ground_m, 0.5);
 }
 
+// a building by a point instead of its rank from the launch point: the one nearest the point
+// (the least gap to its footprint), a building even where a car or a pile is nearer
+TEST(StructureTarget, TheBuildingNearestAPoint) {
+  for (const Eigen::Vector2d& point : {Eigen::Vector2d(15, -15), Eigen::Vector2d(-18, 12)}) {
+    const LoadResult r =
+        LoadScenarioText(kWorld + "mission:\n  trigger:\n    target: {kind: building, nearest: [" +
+                             std::to_string(point.x()) + ", " + std::to_string(point.y()) + "]}\n",
+                         "s.yaml");
+    ASSERT_TRUE(r.ok()) << All(r);
+    double best = HUGE_VAL;
+    int id = -1;
+    for (const worlds::Structure& s : worlds::GenerateStructures(r.scenario->world.spec)) {
+      if (s.kind != worlds::StructureKind::kBuilding) continue;
+      const double d = s.DistanceTo(point);
+      if (d < best) best = d, id = s.id;
+    }
+    ASSERT_GE(id, 0);
+    EXPECT_EQ(r.scenario->planned->target->structure_id, id) << point.transpose();
+  }
+}
+
 TEST(StructureTarget, ThePileNearestAPoint) {
   const LoadResult r = LoadScenarioText(
       "world:\n  preset: debris_pile\n  seed: 2\n"
@@ -122,12 +143,12 @@ TEST(StructureTarget, WhatGoesWithWhichKind) {
     EXPECT_THAT(r.diagnostics[0].message, HasSubstr(expected)) << text;
     EXPECT_EQ(r.diagnostics[0].line, line) << text;
   };
-  one("mission:\n  trigger:\n    target: {kind: building}\n", "needs mission.trigger.target.index",
-      3);
+  one("mission:\n  trigger:\n    target: {kind: building}\n",
+      "needs mission.trigger.target.index or mission.trigger.target.nearest", 3);
   one("mission:\n  trigger:\n    target: {kind: pile}\n", "needs mission.trigger.target.nearest",
       3);
   one("mission:\n  trigger:\n    target: {kind: building, index: 0, nearest: [1, 2]}\n",
-      "nearest has no meaning for kind building", 3);
+      "takes mission.trigger.target.index or mission.trigger.target.nearest, not both", 3);
   one("mission:\n  trigger:\n    target:\n      index: 0\n", "needs mission.trigger.target.kind",
       4);
   one("mission:\n  trigger:\n    kind: low_battery\n    target: {kind: building, index: 0}\n",

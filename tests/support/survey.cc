@@ -13,6 +13,8 @@ namespace lander::test_support {
 
 worlds::World GenerateSurveyWorld(const SurveyWorldSpec& spec) {
   worlds::WorldSpec world = worlds::Preset(spec.preset);
+  // the survey tests were tuned with the preset's counts, whatever the size
+  worlds::PinCounts(world);
   world.seed = spec.seed;
   if (spec.size > 0.0) world.size_x = world.size_y = spec.size;
   if (spec.ground_cell > 0.0) world.ground_cell = spec.ground_cell;

@@ -4,6 +4,7 @@ lander_add_test(worlds_test LABEL worlds
     ground_tiles_test.cc
     ground_truth_test.cc
     mesh_import_test.cc
+    static_bodies_test.cc
     structure_test.cc
     vehicle_drop_test.cc
     world_spec_test.cc

@@ -56,7 +56,7 @@ TEST(DebrisPile, LevelPatchesOnTheHeapsAreRare) {
                   static_cast<unsigned long long>(seed), s.name.c_str() + 4, 2.0 * s.radius,
                   s.top_height - s.ground_height, 100.0 * fraction, 100.0 * raised);
     }
-    EXPECT_EQ(heaps, preset.pile_count) << "seed " << seed;
+    EXPECT_EQ(heaps, preset.piles()) << "seed " << seed;
   }
   ASSERT_FALSE(fractions.empty());
   // the distribution of `share` over the heaps, and how many of them lie in [2 %, 15 %]

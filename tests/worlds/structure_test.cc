@@ -111,10 +111,10 @@ TEST(GeneratedStructures, TheCollapsedBlockRecordsEveryKindItPlaces) {
   }
   EXPECT_EQ(recorded, built);
   EXPECT_GE(kinds[StructureKind::kBuilding], 1);
-  EXPECT_LE(kinds[StructureKind::kBuilding], spec.building_count);
+  EXPECT_LE(kinds[StructureKind::kBuilding], spec.buildings());
   // the clutter (free piles: 0.25 per 100 m^2 of 3600)
-  EXPECT_EQ(kinds[StructureKind::kCar], spec.car_count);
-  EXPECT_EQ(kinds[StructureKind::kPole], spec.pole_count);
+  EXPECT_EQ(kinds[StructureKind::kCar], spec.cars());
+  EXPECT_EQ(kinds[StructureKind::kPole], spec.poles());
   EXPECT_GT(kinds[StructureKind::kTree], 0);
   EXPECT_GT(kinds[StructureKind::kWall], 0);
   EXPECT_GT(kinds[StructureKind::kPile], 0);
@@ -182,7 +182,7 @@ TEST(GeneratedStructures, CrushedStoreysRaiseTheSlabs) {
     EXPECT_GE(storeys[i].top_height - storeys[i].ground_height, 0.75 * 1.2 + spec.slab_thickness)
         << storeys[i].name;
   }
-  EXPECT_EQ(buildings, spec.building_count);
+  EXPECT_EQ(buildings, spec.buildings());
   EXPECT_EQ(flat.size(), storeys.size());
 }
 

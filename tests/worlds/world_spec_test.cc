@@ -42,8 +42,24 @@ TEST(WorldSpec, InvalidFieldsAreNamed) {
   s.debris_size_min = std::nan("");
   EXPECT_EQ(s.Validate().rfind("debris_size_min", 0), 0u) << s.Validate();
   s = WorldSpec{};
-  s.car_count = -1;
-  EXPECT_EQ(s.Validate().rfind("car_count", 0), 0u) << s.Validate();
+  s.car_count = -2;
+  EXPECT_EQ(
+      s.Validate().rfind("car_count = -2: must be -1 (car_density times the area) or in [0, ", 0),
+      0u)
+      << s.Validate();
+  s = WorldSpec{};
+  s.tree_density = -1;
+  EXPECT_EQ(s.Validate().rfind("tree_density", 0), 0u) << s.Validate();
+  s = WorldSpec{};
+  s.size_x = s.size_y = 355;  // 210 buildings at 16.7 per hectare; 5041 at 400 are too many
+  s.ground_cell = 1.0;
+  EXPECT_EQ(s.Validate(), "");
+  s.building_density = 400;
+  EXPECT_EQ(s.Validate().rfind("building_density = 400: per hectare over 355 m x 355 m is 5041, "
+                               "more than 5000: lower it or set building_count",
+                               0),
+            0u)
+      << s.Validate();
   s = WorldSpec{};
   s.ground_cell = 1e-4;  // a heightfield of 3.6e11 samples: refused with what it would take
   EXPECT_EQ(s.Validate().rfind("size_x = 60: with size_y = 60 and ground_cell = 0.0001 the world "
@@ -58,10 +74,39 @@ TEST(WorldSpec, InvalidFieldsAreNamed) {
 
 TEST(WorldSpec, PresetsDiffer) {
   EXPECT_GT(Preset("rubble_field").debris_density, Preset("collapsed_block").debris_density);
-  EXPECT_EQ(Preset("flat_control").building_count, 0);
+  EXPECT_EQ(Preset("flat_control").buildings(), 0);
   const std::string error = ErrorOf([] { Preset("rubble_feild"); });
   EXPECT_NE(error.find("rubble_feild"), std::string::npos) << error;
   EXPECT_NE(error.find("did you mean rubble_field"), std::string::npos) << error;
+}
+
+// the presets give counts per hectare: their counts in the default 60 m x 60 m area, more of the
+// same in a bigger one, and a count set outright is that count whatever the area
+TEST(WorldSpec, PresetCountsScaleWithTheAreaUnlessSetOutright) {
+  WorldSpec s = Preset("collapsed_block");
+  EXPECT_EQ(s.buildings(), 6);
+  EXPECT_EQ(s.cars(), 6);
+  EXPECT_EQ(s.trees(), 8);
+  EXPECT_EQ(s.poles(), 8);
+  EXPECT_EQ(s.broken_walls(), 6);
+  EXPECT_EQ(Preset("debris_pile").piles(), 2);
+  s.size_x = s.size_y = 200;  // 11.1 times the area
+  EXPECT_EQ(s.buildings(), 67);
+  EXPECT_EQ(s.cars(), 67);
+  EXPECT_EQ(s.trees(), 89);
+  s.size_x = 30;  // 200 m x 30 m: 1.67 times
+  EXPECT_EQ(s.poles(), 13);
+  s.car_count = 4;
+  EXPECT_EQ(s.cars(), 4);
+  s.size_x = 300;
+  EXPECT_EQ(s.cars(), 4);
+  // pinned at 60 m x 60 m, the preset's counts stay put in a 30 m world
+  WorldSpec pinned = Preset("collapsed_block");
+  PinCounts(pinned);
+  pinned.size_x = pinned.size_y = 30;
+  EXPECT_EQ(pinned.buildings(), 6);
+  EXPECT_EQ(pinned.trees(), 8);
+  EXPECT_EQ(pinned.piles(), 0);
 }
 
 TEST(WorldSpec, OverridesSetFieldsByName) {
