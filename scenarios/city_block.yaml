@@ -5,7 +5,8 @@
 # far corner: the vehicle must come back across the map from wherever the survey left it and land
 # on that building's top. ground-truth depth and the paper's sim weights, as collapsed_block_sim.
 # the survey flies at 2 m/s, not the paper's 0.5 m/s: 0.5 m/s is 18 min of flight a run (13 min
-# of wall time each at real-time factor 1.4); docs/city_block.md compares the two speeds' sites.
+# of wall time each at real-time factor 1.4). that 2 m/s detects the sites 0.5 m/s would is not yet
+# shown (issue #17).
 name: city_block
 description: city scale - 60 m x 60 m survey over a 200 m collapsed block, land on the building at the far corner
 seed: 1
