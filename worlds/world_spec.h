@@ -32,12 +32,12 @@ struct WorldSpec {
 
   // collapsed buildings: broken standing walls around pancaked roof slabs
   int building_count = kScaleWithArea;
-  double building_density = 6 / kPresetHectares;  // per ha (66.7): 6 in the block; a building that
-                                                  // finds no free place is left out
-  double building_size_min = 6.0;                 // m, footprint side range
-  double building_size_max = 14.0;                // m
-  int slab_count_max = 3;                         // pancaked slabs per building (1..slab_count_max)
-  double slab_thickness = 0.25;                   // m
+  // per ha (16.7: 6 in 60 m x 60 m); a building that finds no free place is left out
+  double building_density = 6 / kPresetHectares;
+  double building_size_min = 6.0;   // m, footprint side range
+  double building_size_max = 14.0;  // m
+  int slab_count_max = 3;           // pancaked slabs per building (1..slab_count_max)
+  double slab_thickness = 0.25;     // m
   double slab_tilt_min_deg = 0.0;   // deg, slab tilt range: flat slabs are the real landing sites
   double slab_tilt_max_deg = 35.0;  // deg
   double flat_slab_fraction = 0.4;  // share of top slabs that lie flat (tilt_min)
